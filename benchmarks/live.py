@@ -341,12 +341,22 @@ def run_notebook(browser, base: str, token: str, row: str, keys: int, drags: int
                                ".session.kernel.status === 'idle'", timeout=120_000)
         page.evaluate("window.jupyterapp.commands.execute('notebook:run-all-cells')")
         panel = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden)")
-        box = panel.locator(".widget-vbox", has=page.locator(".widget-slider")).filter(
-            has=page.locator("img")).nth(index)
+        box = panel.locator(".widget-vbox", has=page.locator(".widget-slider")).nth(index)
         box.wait_for(timeout=60_000)
-        page.wait_for_function("window.jupyterapp.shell.currentWidget.sessionContext"
-                               ".session.kernel.status === 'idle'", timeout=120_000)
+        idle = ("window.jupyterapp.shell.currentWidget.sessionContext"
+                ".session.kernel.status === 'idle'")
+        page.wait_for_function(idle, timeout=120_000)
         box.scroll_into_view_if_needed()
+        # not timed: the live figure joins the panel with the first move's picture, so one
+        # step up and back first (the static figure above it is the notebook's own output)
+        warm = box.locator(".noUi-handle").first
+        for key in ("ArrowRight", "ArrowLeft"):
+            warm.focus()
+            page.keyboard.press(key)
+            box.locator("img").first.wait_for(timeout=60_000)
+            page.wait_for_timeout(QUIET_MS)
+            page.wait_for_function(idle, timeout=120_000)
+        check("warm-up")
         box.evaluate("root => window.__benchWatch(root)")
         page.wait_for_timeout(500)
         img = box.locator("img").last
