@@ -4,6 +4,10 @@ from __future__ import annotations
 
 from urllib.parse import urlparse
 
+#: The narrowest a figure is shown on a 390 px screen [CSS px]; the book's column there is
+#: 342 px (Chromium). tests/test_book.py checks it, tests/test_figure_text.py counts on it.
+PHONE_COLUMN_PX = 330
+
 
 def offline_context(browser, width: int, blocked: list):
     """A new context ``width`` px wide in which only 127.0.0.1 answers.

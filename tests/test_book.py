@@ -32,7 +32,7 @@ from urllib.parse import urljoin, urlparse
 
 import pytest
 import yaml
-from _browser import offline_context
+from _browser import PHONE_COLUMN_PX, offline_context
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -453,6 +453,18 @@ def test_page_in_a_real_browser(browser, site_url, page, screen):
         assert not broken, f"images that do not load: {broken}"
         if page in FIGURE_PAGES:
             assert any(ok for _, ok in images), "no figure image rendered"
+        figures = tab.evaluate(
+            "Array.from(document.querySelectorAll('.bd-article img'))"
+            ".filter(i => i.src.includes('/_images/') && i.getClientRects().length)"
+            ".map(i => ({src: i.src.split('/').pop().slice(0, 12), natural: i.naturalWidth,"
+            " css: +(i.getAttribute('width') || i.naturalWidth),"
+            " shown: i.getBoundingClientRect().width}))")
+        # crisp at any zoom up to 2x: twice the pixels of the size the page gives the image
+        blurred = [f for f in figures if f["natural"] < 1.95 * f["css"]]
+        assert not blurred, f"figures stored at 1x: {blurred}"
+        if screen == "phone":  # the width tests/test_figure_text.py counts on
+            narrow = [f for f in figures if f["shown"] < min(f["css"], PHONE_COLUMN_PX) - 1]
+            assert not narrow, f"figures shown narrower than {PHONE_COLUMN_PX} px: {narrow}"
         # MathJax typesets after the load event: wait until every equation is typeset
         tab.wait_for_function(
             "document.querySelectorAll('div.math').length <= "

@@ -44,13 +44,13 @@ def collinear_bars(mass1=None, mass2=None, stiffness1_kN_per_m=None, stiffness2_
         limit_speed1_kmh = ms_to_kmh(car1.limit_speed)
     if limit_speed2_kmh is None:
         limit_speed2_kmh = ms_to_kmh(car2.limit_speed)
-    figure = style.figure(900, 420, left=0.075, right=0.985, bottom=0.12, top=0.9, wspace=0.3)
-    left, right = figure.subplots(1, 2, gridspec_kw={"width_ratios": [1, 1.5]})
+    figure = style.figure(style.COLUMN_PX, 820, bottom=0.07, top=0.98, hspace=0.3)
+    left, right = figure.subplots(2, 1)
     cars = ["car 1", "car 2"]
     colours = [style.CLASS_COLOURS[2], style.CLASS_COLOURS[1]]
     dv_bars = left.bar([0, 1], [0.0, 0.0], width=0.6, color=colours)
     dv_labels = [left.annotate("", (k, 0), textcoords="offset points", xytext=(0, 3),
-                               ha="center", fontsize=9) for k in range(2)]
+                               ha="center", fontsize=style.SMALL_PT) for k in range(2)]
     left.set_xticks([0, 1], cars)
     left.set_xlim(-0.6, 1.6)
     left.set_ylabel("speed change |Δv| [km/h]")
@@ -63,13 +63,13 @@ def collinear_bars(mass1=None, mass2=None, stiffness1_kN_per_m=None, stiffness2_
                                     color=colour, edgecolor=style.LOADING, linewidth=0.8,
                                     label=name)
         crush_labels[key] = [right.annotate("", (k + offset, 0), textcoords="offset points",
-                                            xytext=(0, 3), ha="center", fontsize=9)
+                                            xytext=(0, 3), ha="center", fontsize=style.SMALL_PT)
                              for k in range(2)]
     right.set_xticks([0, 1], cars)
     right.set_xlim(-0.6, 1.6)
     right.set_ylabel("crush [mm]")
     style.grid(right, axis="y")
-    right.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, fontsize=9,
+    right.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, fontsize=style.SMALL_PT,
                  frameon=False)
 
     def update(mass1, mass2, stiffness1_kN_per_m, stiffness2_kN_per_m, limit_speed1_kmh,

@@ -32,8 +32,8 @@ def conventions_pulses(impact_speed_kmh=50.0, limit_speed_kmh=None):
     if limit_speed_kmh is None:
         limit_speed_kmh = ms_to_kmh(compact.limit_speed)
     speed_grid_kmh = np.linspace(0.5, 100.0, 400)
-    figure = style.figure(900, 420, left=0.075, right=0.985, bottom=0.12, top=0.97, wspace=0.25)
-    left, right = figure.subplots(1, 2, gridspec_kw={"width_ratios": [1.35, 1]})
+    figure = style.figure(style.COLUMN_PX, 780, bottom=0.075, top=0.98, hspace=0.28)
+    left, right = figure.subplots(2, 1)
     pulses, curves, markers = {}, {}, {}
     for convention in CONVENTIONS:
         colour, name = style.CONVENTION_COLOURS[convention], style.CONVENTION_LABELS[convention]
@@ -47,13 +47,13 @@ def conventions_pulses(impact_speed_kmh=50.0, limit_speed_kmh=None):
     left.set_xlabel("time t [ms]")
     left.set_ylabel("deceleration F/m [g]")
     style.grid(left)
-    left.legend(loc="upper right", fontsize=9, frameon=False)
+    left.legend(loc="upper right", fontsize=style.SMALL_PT, frameon=False)
     right.set_xlim(0, speed_grid_kmh[-1])
     right.set_ylim(0, 1.05)
     right.set_xlabel("impact speed v [km/h]")
     right.set_ylabel("coefficient of restitution e [-]")
     style.grid(right)
-    right.legend(loc="upper right", fontsize=9, frameon=False)
+    right.legend(loc="upper right", fontsize=style.SMALL_PT, frameon=False)
 
     def update(impact_speed_kmh, limit_speed_kmh):
         car = compact.with_limit_speed(kmh_to_ms(limit_speed_kmh))

@@ -39,7 +39,7 @@ def profile_editor(profile_mm=None, damage_width=None):
         raise ValueError(f"profile_mm must hold at least two depths, got {profile_mm.tolist()!r}")
     n = profile_mm.size
     width = car["width"] if damage_width is None else damage_width
-    figure = style.figure(750, 440, left=0.1, bottom=0.12, top=0.9)
+    figure = style.figure(style.COLUMN_PX, 480, top=0.85)
     ax = figure.add_subplot()
     ax.add_patch(Rectangle((0.0, 0.0), car["width"], DEPTH_LIMIT_MM + 100.0, facecolor="#ebf5fb",
                            edgecolor=style.LOADING, linewidth=1.4, label="the undamaged car"))
@@ -52,16 +52,16 @@ def profile_editor(profile_mm=None, damage_width=None):
     (uniform,) = ax.plot([], [], color=style.MUTED, linewidth=1.2, linestyle="--",
                          label="average depth over the damage width")
     labels = [ax.annotate(f"C{k + 1}", (0, 0), textcoords="offset points", xytext=(0, 7),
-                          ha="center", fontsize=9) for k in range(n)]
+                          ha="center", fontsize=style.SMALL_PT) for k in range(n)]
     ax.annotate("", xy=(car["width"] / 2, 0.0), xytext=(car["width"] / 2, -70.0),
                 arrowprops=dict(arrowstyle="-|>", color="black", linewidth=1.2))
-    ax.text(car["width"] / 2 + 0.03, -45.0, "impact", fontsize=9, va="center")
+    ax.text(car["width"] / 2 + 0.03, -45.0, "impact", fontsize=style.SMALL_PT, va="center")
     ax.set_xlim(-0.1, car["width"] + 0.1)
     ax.set_ylim(-80.0, DEPTH_LIMIT_MM + 100.0)
     ax.set_xlabel("position across the front x [m], from the left front corner")
     ax.set_ylabel("crush depth C [mm], into the car")
     style.grid(ax)
-    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, fontsize=8, frameon=False)
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, fontsize=style.SMALL_PT, frameon=False)
 
     def update(damage_width, **depths):
         crush_mm = np.array([depths[depth_slider_name(k + 1)] for k in range(n)])

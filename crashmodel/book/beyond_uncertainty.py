@@ -47,7 +47,7 @@ def uncertainty_histogram(std_A_percent=10.0, std_B_percent=10.0, std_crush_mm=2
     edges = BINS_KMH
     car = paper.compact_class()  # read Table 2 once, not on every redraw
     nominal = ms_to_kmh(profile_barrier_speed(**paper.measured_profile_inputs(car=car)))
-    figure = style.figure(750, 440, left=0.1, bottom=0.12, top=0.97)
+    figure = style.figure(style.COLUMN_PX, 440)
     ax = figure.add_subplot()
     histogram = ax.stairs(np.zeros(edges.size - 1), edges, fill=True, color=style.ABSORBED,
                           label=f"{paper.UNCERTAINTY_SAMPLES} Monte Carlo samples")
@@ -63,7 +63,7 @@ def uncertainty_histogram(std_A_percent=10.0, std_B_percent=10.0, std_crush_mm=2
     ax.set_xlabel("equivalent barrier speed [km/h]")
     ax.set_ylabel("samples per 0.5 km/h bin [%]")
     style.grid(ax)
-    ax.legend(loc="upper right", fontsize=9, frameon=False)
+    ax.legend(loc="upper right", fontsize=style.SMALL_PT, frameon=False)
 
     def update(std_A_percent, std_B_percent, std_crush_mm, std_mass_kg):
         inputs = inputs_from_sliders(std_A_percent, std_B_percent, std_crush_mm, std_mass_kg,

@@ -46,12 +46,12 @@ def figure2_force_model(mass=None, stiffness_kN_per_m=None, limit_speed_kmh=None
     (unloading,) = ax.plot([], [], color=style.PRESENT, linewidth=2.2,
                            label="unloading F = K(δ − δr)")
     (points,) = ax.plot([], [], "o", color="black", markersize=5)
-    labels = [ax.annotate("", (0, 0), textcoords="offset points", xytext=(6, 4), fontsize=9)
+    labels = [ax.annotate("", (0, 0), textcoords="offset points", xytext=(6, 4), fontsize=style.SMALL_PT)
               for _ in range(3)]
     ax.set_xlabel("crush δ [mm]")
     ax.set_ylabel("force F [kN]")
     style.grid(ax)
-    ax.legend(loc="upper left", fontsize=9, frameon=False)
+    ax.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False)
 
     def update(mass, stiffness_kN_per_m, limit_speed_kmh, impact_speed_kmh):
         car = style.car_from_sliders(mass, stiffness_kN_per_m, limit_speed_kmh)

@@ -25,7 +25,7 @@ def figure3_speed_crush(mass=None, stiffness_kN_per_m=1500.0,
     mass = paper.compact_class()["mass"] if mass is None else mass
     crush = np.linspace(0.0, 0.8, 81)  # m
     crush_mm = m_to_mm(crush)
-    figure = style.figure(750, 480)
+    figure = style.figure(style.COLUMN_PX, 480)
     ax = figure.add_subplot()
     class_speed = table2_model().impact_speed(crush[:, None])
     for k in range(class_speed.shape[1]):
@@ -42,7 +42,7 @@ def figure3_speed_crush(mass=None, stiffness_kN_per_m=1500.0,
     ax.set_xlabel("residual crush δr [mm]")
     ax.set_ylabel("impact speed v [km/h]")
     style.grid(ax)
-    ax.legend(loc="upper left", fontsize=8, frameon=False, ncol=2)
+    ax.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False, ncol=2)
 
     def update(mass, stiffness_kN_per_m, limit_speed_kmh):
         car = style.car_from_sliders(mass, stiffness_kN_per_m, limit_speed_kmh)

@@ -29,7 +29,7 @@ def figure4_restitution(limit_speed_kmh=paper.BMW_REBOUND_KMH):
     speed_kmh = np.linspace(0.5, 100.0, 400)
     speed = kmh_to_ms(speed_kmh)
     test_speed = kmh_to_ms(paper.NCAP_TEST_SPEED_KMH)
-    figure = style.figure(750, 460)
+    figure = style.figure(style.COLUMN_PX, 460)
     ax = figure.add_subplot()
     ax.plot(speed_kmh, coefficient_of_restitution(speed, kmh_to_ms(paper.PAPER_LIMIT_SPEED_KMH)),
             color=style.MUTED, linestyle="--", linewidth=1.5,
@@ -50,7 +50,7 @@ def figure4_restitution(limit_speed_kmh=paper.BMW_REBOUND_KMH):
     ax.set_xlabel(_SPEED_LABEL)
     ax.set_ylabel(_RESTITUTION_LABEL)
     style.grid(ax)
-    ax.legend(loc="upper right", fontsize=8, framealpha=0.92, edgecolor="none")
+    ax.legend(loc="upper right", fontsize=style.SMALL_PT, framealpha=0.92, edgecolor="none")
 
     def update(limit_speed_kmh):
         limit_speed = kmh_to_ms(limit_speed_kmh)
@@ -78,7 +78,7 @@ def figure4_synthetic_fit():
     """
     speed, e = paper.synthetic_restitution_example()
     fit = fit_limit_speed(speed, e)
-    figure = style.figure(750, 400)
+    figure = style.figure(style.COLUMN_PX, 400)
     ax = figure.add_subplot()
     ax.plot(ms_to_kmh(speed), e, "o", markerfacecolor="none", color=style.MUTED,
             label=f"SYNTHETIC sample (drawn with v0 = {paper.SYNTHETIC_LIMIT_SPEED_KMH:g} km/h)")
@@ -92,5 +92,5 @@ def figure4_synthetic_fit():
     ax.set_xlabel(_SPEED_LABEL)
     ax.set_ylabel(_RESTITUTION_LABEL)
     style.grid(ax)
-    ax.legend(loc="upper right", fontsize=9, frameon=False)
+    ax.legend(loc="upper right", fontsize=style.SMALL_PT, frameon=False)
     return figure, fit

@@ -25,8 +25,8 @@ def figure5_smac_comparison(impact_speed_kmh=50.0, limit_speed_kmh=None):
     compact = paper.compact_car()
     if limit_speed_kmh is None:
         limit_speed_kmh = ms_to_kmh(compact.limit_speed)
-    figure = style.figure(900, 420, left=0.075, right=0.985, bottom=0.12, top=0.97, wspace=0.28)
-    left, right = figure.subplots(1, 2, gridspec_kw={"width_ratios": [1.35, 1]})
+    figure = style.figure(style.COLUMN_PX, 860, bottom=0.07, top=0.98, hspace=0.22)
+    left, right = figure.subplots(2, 1, gridspec_kw={"height_ratios": [1, 1.05]})
     (loading,) = left.plot([], [], color=style.LOADING, linewidth=2.0, label="loading F = Kδ")
     (present,) = left.plot([], [], color=style.PRESENT, linewidth=2.0,
                            label="present: F = K(δ − δr), eq. (24)")
@@ -35,7 +35,7 @@ def figure5_smac_comparison(impact_speed_kmh=50.0, limit_speed_kmh=None):
     left.set_xlabel("crush δ [mm]")
     left.set_ylabel("force F [kN]")
     style.grid(left)
-    left.legend(loc="upper left", fontsize=8, frameon=False)
+    left.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False)
     e_grid = np.linspace(0.0, 1.0, 201)
     right.plot(e_grid, e_grid, color=style.PRESENT, linewidth=2.0, label="present: c = e")
     right.plot(e_grid, smac_c_from_restitution(e_grid), color=style.SMAC, linewidth=2.0,
@@ -44,11 +44,10 @@ def figure5_smac_comparison(impact_speed_kmh=50.0, limit_speed_kmh=None):
     (marker_smac,) = right.plot([], [], "s", color=style.SMAC, markersize=7)
     right.set_xlim(0, 1)
     right.set_ylim(0, 1)
-    right.set_aspect("equal")
     right.set_xlabel("coefficient of restitution e [-]")
     right.set_ylabel("SMAC parameter c [-]")
     style.grid(right)
-    right.legend(loc="upper left", fontsize=8, frameon=False)
+    right.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False)
 
     def update(impact_speed_kmh, limit_speed_kmh):
         car = compact.with_limit_speed(kmh_to_ms(limit_speed_kmh))

@@ -29,8 +29,8 @@ from .sliders import Slider, SliderFigure
 __all__ = ["shipped_test", "history", "pulse_figure", "force_crush_figure",
            "crush_profile_figure", "coefficients_figure"]
 
-WIDTH_PX = 660  # every figure of the page: the width of the text column
-FONT = 13  # labels and ticks [pt], legible when the page is 390 px wide
+WIDTH_PX = style.COLUMN_PX  # every figure of the page
+FONT = style.FONT_PT + 1  # labels and ticks [pt]: the page's figures are tall, taller text
 TIME_SHOWN_MS = 200.0  # the pulse figure's time axis [ms]
 B0_RANGE_KMH = (0.5, 15.0)  # the b0 axis and slider of the coefficient figure [km/h]
 DEFAULT_CFC = 60

@@ -42,7 +42,7 @@ def campbell_figure(tests: pd.DataFrame, single_test_car=None) -> Figure:
         Also draw the line of this one car (one test's model), dashed.
     """
     crush = np.linspace(0.0, 1.15 * float(tests["residual_crush"].max()), 50)
-    figure = style.figure(700, 430, left=0.11, bottom=0.13)
+    figure = style.figure(style.COLUMN_PX, 430)
     ax = figure.add_subplot()
     ax.plot(m_to_mm(tests["residual_crush"]), ms_to_kmh(tests["impact_speed"]), "o",
             color=style.LOADING, markersize=7, label="barrier tests (CSV)", zorder=3)
@@ -59,7 +59,7 @@ def campbell_figure(tests: pd.DataFrame, single_test_car=None) -> Figure:
     ax.set_xlabel("residual crush δr [mm]")
     ax.set_ylabel("impact speed v [km/h]")
     style.grid(ax)
-    ax.legend(loc="upper left", fontsize=9, frameon=False)
+    ax.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False)
     return figure
 
 
@@ -73,7 +73,7 @@ def force_crush_figure(record: pd.DataFrame, fit) -> Figure:
     fit : StiffnessFit
         From :func:`~crashmodel.fit_stiffness` on the same record.
     """
-    figure = style.figure(700, 430, left=0.11, bottom=0.13)
+    figure = style.figure(style.COLUMN_PX, 430)
     ax = figure.add_subplot()
     ax.plot(m_to_mm(record["crush"]), record["force"] / 1e3, ".", color=style.MUTED,
             markersize=4, label="measured samples (CSV)")
@@ -83,7 +83,7 @@ def force_crush_figure(record: pd.DataFrame, fit) -> Figure:
     ax.set_xlabel("crush δ [mm]")
     ax.set_ylabel("force F [kN]")
     style.grid(ax)
-    ax.legend(loc="upper left", fontsize=9, frameon=False)
+    ax.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False)
     return figure
 
 

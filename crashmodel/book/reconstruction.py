@@ -24,7 +24,7 @@ from .sliders import Slider, SliderFigure
 __all__ = ["CAR_COLOURS", "choices", "input_table", "car_table", "restitution_table",
            "worked_numbers", "band_table", "band_numbers", "profiles_figure", "delta_v_bands", "entry_form"]
 
-FONT_SIZE = 12  # pt: the figures are drawn narrow and large, to stay legible on a phone
+FONT_SIZE = style.FONT_PT  # labels and ticks [pt]
 
 #: Colours of car 1 and car 2: those of their Table 2 classes elsewhere in the book.
 CAR_COLOURS = tuple(style.CLASS_COLOURS[size_class - 1] for size_class in rc.ILLUSTRATIVE_CLASSES)
@@ -171,7 +171,7 @@ def band_numbers(vehicle1, vehicle2, fixed_restitution) -> dict:
 def profiles_figure(vehicle1, vehicle2):
     """The two measured profiles across their damage widths [mm], with average and model crush."""
     model = rc.model_impact(vehicle1, vehicle2)
-    figure = style.figure(640, 480, left=0.13, bottom=0.13, top=0.97, right=0.97)
+    figure = style.figure(style.COLUMN_PX, 480, left=0.13, bottom=0.13, top=0.97, right=0.97)
     ax = figure.add_subplot()
     ax.tick_params(labelsize=FONT_SIZE)
     for i, car in enumerate((vehicle1, vehicle2)):
@@ -218,7 +218,7 @@ def delta_v_bands(vehicle1=None, vehicle2=None, fixed_restitution=rc.ILLUSTRATIV
              "std_crush_mm": std_crush_mm, "std_mass_kg": std_mass_kg}
     start = {key: defaults[key] if value is None else value for key, value in given.items()}
 
-    figure = style.figure(640, 480, left=0.13, bottom=0.13, top=0.97, right=0.97)
+    figure = style.figure(style.COLUMN_PX, 480, left=0.13, bottom=0.13, top=0.97, right=0.97)
     ax = figure.add_subplot()
     ax.tick_params(labelsize=FONT_SIZE)
     groups = np.arange(3)

@@ -58,8 +58,9 @@ def encode_png(rgba: np.ndarray) -> bytes:
     height, width, _ = rgba.shape
     opaque = bool((rgba[:, :, 3] == 255).all())
     pixels = rgba[:, :, :3] if opaque else rgba
-    rows = np.zeros((height, 1 + width * pixels.shape[2]), dtype=np.uint8)  # filter byte 0
-    rows[:, 1:] = pixels.reshape(height, -1)
+    rows = np.empty((height, 1 + width * pixels.shape[2]), dtype=np.uint8)
+    rows[:, 0] = 0  # filter type "none" on every row
+    rows[:, 1:].reshape(pixels.shape)[...] = pixels  # one strided copy, no temporary
     header = struct.pack(">2I5B", width, height, 8, 2 if opaque else 6, 0, 0, 0)
     return PNG_SIGNATURE + b"".join(_png_chunk(kind, data) for kind, data in (
         (b"IHDR", header), (b"IDAT", zlib.compress(rows, 1)), (b"IEND", b"")))

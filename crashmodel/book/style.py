@@ -45,24 +45,35 @@ CONVENTION_COLOURS = {"present": PRESENT, "smac": SMAC, "mchenry": MCHENRY}
 #: Legend label of each restitution convention, by its ``convention=`` name.
 CONVENTION_LABELS = {"present": "present model", "smac": "SMAC", "mchenry": "McHenry"}
 
-DPI = 100  # figure pixels per inch
+DPI = 100  # figure pixels per inch (the static page stores them at twice this, "retina")
+#: Width of every figure [px]: about the book's text column, so a figure is shown at its
+#: own size on a desktop and scaled by about a half on a phone 390 px wide.
+COLUMN_PX = 660
+#: Tick labels, axis labels and titles [pt]: 8.6 CSS px on a phone 390 px wide.
+FONT_PT = 12
+#: Legends and labels on the data [pt], the smallest text of a figure: 7.9 CSS px on a phone.
+SMALL_PT = 11
 
 
-def figure(width_px=750, height_px=440, left=0.09, right=0.98, bottom=0.12, top=0.97,
-           wspace=0.25) -> Figure:
+def figure(width_px=COLUMN_PX, height_px=420, left=0.12, right=0.96, bottom=0.14, top=0.97,
+           wspace=0.25, hspace=0.3) -> Figure:
     """A figure of ``width_px`` by ``height_px`` pixels with fixed margins.
 
     No layout engine, so that a slider's redraw stays fast.
     """
     result = Figure(figsize=(width_px / DPI, height_px / DPI), dpi=DPI)
-    result.subplots_adjust(left=left, right=right, bottom=bottom, top=top, wspace=wspace)
+    result.subplots_adjust(left=left, right=right, bottom=bottom, top=top, wspace=wspace,
+                           hspace=hspace)
     return result
 
 
 def grid(ax, axis="both") -> None:
-    """The book's light grid, behind the data."""
+    """The book's light grid, behind the data, and its text sizes for the axes."""
     ax.grid(True, axis=axis, color=GRID)
     ax.set_axisbelow(True)
+    ax.tick_params(labelsize=FONT_PT)
+    for label in (ax.xaxis.label, ax.yaxis.label, ax.title):
+        label.set_fontsize(FONT_PT)
 
 
 def nice_limit(value: float) -> float:
