@@ -68,7 +68,7 @@ def claims():
         # class 2
         claim("**Class 2, $b_1$ printed {}.** The inputs give $b_1 = {}$ 1/s",
               _printed(b1_2), b1_2_correct),
-        claim("a stray digit {} inserted", _stray_digit(_printed(b1_2), b1_2_correct)),
+        claim("a stray digit {} inserted after its first decimal", _stray_digit(_printed(b1_2), b1_2_correct)),
         # class 4
         claim("**Class 4, $b_1$ printed {}.** The inputs give {:.2f} 1/s ({:.3f}). The printed "
               "$b_0 = {}$ m/s", _printed(b1_4), b1_4["from_inputs"], b1_4["from_inputs"],
