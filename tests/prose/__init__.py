@@ -44,7 +44,8 @@ STRUCTURAL = [
     r"\b(?:Figures?|Fig\.|Tables?|Appendix|[Ee]qs?\.|[Ee]quations?|[Cc]lass(?:es)?|"
     r"[Ss]ections?|[Pp]arts?|[Cc]hapters?)\s+[A-Z]?\d+(?:\s*(?:–|-|,|and|or|to)\s*[A-Z]?\d+)*",
     r"\(\d+\)",  # an equation number in parentheses, "(3)"
-    r"(?m)^\s*\d+\.\s",  # an ordered-list marker
+    r"\(eq-[\w-]+\)",  # a MyST equation label, "$$ ... $$ (eq-13)"
+    r"\b[Cc]ars? [12]\b",  # the two cars of a collision, by name
     r"\bSAE J211(?:-1)?\b",  # the standard's name
     r"\b[A-Z]\d+\b",  # a figure label of the book's own, "B10"
 ]
@@ -77,7 +78,8 @@ def normalise(text: str) -> str:
 def page_prose(page: str) -> str:
     """The Markdown a reader reads on ``page`` (a notebook's Markdown cells, or a .md page).
 
-    For a .md page, the YAML front matter, code fences and directive options are left out.
+    For a .md page, the YAML front matter is left out; so are HTML comments and the numbers
+    of ordered-list items (line starts "1. ") everywhere.
     """
     path = ROOT / page
     if path.suffix == ".ipynb":
@@ -88,6 +90,7 @@ def page_prose(page: str) -> str:
         text = path.read_text(encoding="utf-8")
         text = re.sub(r"\A---\n.*?\n---\n", "", text, flags=re.S)
     text = re.sub(r"(?s)<!--.*?-->", "", text)
+    text = re.sub(r"(?m)^([ \t>]*)\d+\.(?=\s)", r"\1", text)  # ordered-list markers: structure
     return normalise(text)
 
 

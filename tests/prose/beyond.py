@@ -33,15 +33,6 @@ def claims():
         claim(r"with $\xi$ from {} to {}", 0, 1),
         claim(r"At $\alpha = {:.0f}°$ the tangential force equals the normal force and the "
               "factor is {:.0f}", np.degrees(cm.PDOF_LIMIT), pdof_factor),
-        # names of the two cars, not quantities
-        claim("pointing from car {0} to car {1}; car {0} closes on car {1} at the closing speed",
-              1, 2),
-        claim("the same force $F$ pushes car {} back and car {} forward", 1, 2),
-        claim("A very heavy, very stiff car {} gives", 2),
-        # the three stages, an ordered list
-        claim("{}. at maximal crush the force drops", 1),
-        claim("{}. between the larger and the smaller", 2),
-        claim("{}. below the smaller", 3),
         claim(r"With $N$ = {} and $p$ = {:g}, $\sqrt{{p(1-p)/N}} = {:.4f}$: the {:.0f}th "
               "percentile is placed to within about {:.2f} % of probability",
               f"{samples:,}".replace(",", " "), p, percentile_sd, 100 * p, 100 * percentile_sd),

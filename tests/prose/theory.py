@@ -1,7 +1,4 @@
 """The numbers of book/theory.md: the few quantities the chapter quotes from the note.
-
-Besides them the chapter holds its equations' labels, ``$$ ... $$ (eq-13)``: names, not
-quantities, but STRUCTURAL has no pattern for a MyST equation label, so each is claimed.
 """
 
 from __future__ import annotations
@@ -11,10 +8,6 @@ import numpy as np
 import crashmodel as cm
 
 from prose import claim
-
-#: The note's equations, numbered (1) to (24) on the page as in the note.
-EQUATIONS = range(1, 25)
-
 
 def _MN_per_m(stiffness_kN_per_m):
     return cm.kN_per_m_to_N_per_m(stiffness_kN_per_m) / 1e6
@@ -39,5 +32,4 @@ def claims():
               b1_ncap.max()),
         claim("rebounds from a barrier at, say, {:.1f} km/h has a limit speed of {:.1f} km/h",
               cm.paper.BMW_REBOUND_KMH, cm.paper.BMW_REBOUND_KMH),
-        *(claim("(eq-{})", number) for number in EQUATIONS),
     ]
