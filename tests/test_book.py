@@ -141,6 +141,14 @@ def test_build_log_has_no_interrupted_kernel(built_book):
     assert not lines, "\n".join(lines)
 
 
+def test_build_log_has_no_kernel_warning(built_book):
+    # ipykernel warns "Kernel is running over TCP without encryption" unless the kernel
+    # manager gives it CurveZMQ keys: the book's extension asks for them (book/_ext).
+    _, log = built_book
+    lines = [line for line in log.splitlines() if re.search(r"\[IPKernelApp\] (WARNING|ERROR)", line)]
+    assert not lines, "\n".join(lines)
+
+
 def test_references_typed_in_notebooks_carry_the_books_numbers(built_book):
     """JupyterLab shows the text of "[(19)](#eq-19)" as written: it must be the book's."""
     import nbformat

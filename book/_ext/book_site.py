@@ -126,10 +126,27 @@ def _renumber(app: Sphinx, env) -> list[str]:
     return []
 
 
+def _encrypted_kernels(app, config) -> None:
+    """The notebooks' kernels talk to the build over CurveZMQ, not plain TCP.
+
+    myst-nb starts each kernel through jupyter_client's KernelManager with no
+    configuration of its own; by default the manager provisions no keys and every
+    kernel logs "Kernel is running over TCP without encryption" into the build log.
+    "auto" gives keys to kernels whose kernelspec declares Curve support (ipykernel's
+    does) and leaves others as they were.
+    """
+    import zmq
+    from jupyter_client.manager import KernelManager
+
+    if zmq.has("curve"):
+        KernelManager.class_traits()["transport_encryption"].default_value = "auto"
+
+
 def setup(app: Sphinx):
     app.add_config_value("offline_assets", [], "html")
     app.add_config_value("note_numbers", {}, "env")
     app.connect("config-inited", _check)
+    app.connect("config-inited", _encrypted_kernels)
     app.connect("config-inited", _add_assets)
     app.connect("env-get-updated", _renumber, priority=900)
     app.connect("build-finished", _copy)
