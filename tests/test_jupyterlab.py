@@ -7,8 +7,8 @@ their references as Markdown links with the reader's text, "[(19)](#eq-19)",
 "[Figure 2](#fig-force-model)", "[Table 2](table2.ipynb)": the book resolves them
 (tests/test_book.py checks the typed numbers), JupyterLab shows the text. This test starts
 JupyterLab from this environment on a random local port, with its own empty settings,
-opens one notebook (a copy, in an empty folder) in Debian's Chromium with every other
-address blocked, and reads what the notebook shows.
+opens every notebook of the book (copies, in an empty folder) in Debian's Chromium with
+every other address blocked, and reads what each shows; one of them is then run live.
 """
 
 from __future__ import annotations
@@ -28,23 +28,25 @@ import pytest
 from _browser import offline_context
 
 ROOT = Path(__file__).resolve().parent.parent
-NOTEBOOK = "figure2.ipynb"  # equation, figure and page references, and inline math
-LIVE_NOTEBOOK = f"live-{NOTEBOOK}"  # the copy the live test runs
+NOTEBOOKS = sorted(path.name for path in (ROOT / "notebooks").glob("*.ipynb"))
+LIVE_NOTEBOOK = "live-figure2.ipynb"  # the copy the live test runs: four sliders
 TOKEN = "crashmodel-test"
-# what a reader must not see: a raw role, or a label where a number belongs
-RAW = re.compile(r"\{(eq|numref|doc)\}|\beq-b?\d+\b|\bfig-[a-z]")
+# what a reader must not see: a raw MyST role ({eq}, {glue:text}, ...) or directive, or a
+# label where a number belongs
+RAW = re.compile(r"\{[a-z]+(:[a-z]+)?\}|\beq-b?\d+\b|\bfig-[a-z]"
+                 r"|\b[a-z_]+:\.\d*[a-z%]\b")  # a myst-nb glue key: "speed_kmh:.2f"
 # a typeset formula: KaTeX (jupyterlab-myst) or MathJax (JupyterLab's own renderer)
 FORMULA = ".jp-Notebook .katex, .jp-Notebook mjx-container"
 
 
-def _markdown_source() -> str:
-    cells = json.loads((ROOT / "notebooks" / NOTEBOOK).read_text(encoding="utf-8"))["cells"]
+def _markdown_source(notebook: str) -> str:
+    cells = json.loads((ROOT / "notebooks" / notebook).read_text(encoding="utf-8"))["cells"]
     return "\n".join("".join(cell["source"]) for cell in cells if cell["cell_type"] == "markdown")
 
 
-def _formula_count() -> int:
+def _formula_count(notebook: str) -> int:
     """The $...$ and $$...$$ formulas of the Markdown source, outside code spans."""
-    prose = re.sub(r"`[^`]*`", "", _markdown_source())
+    prose = re.sub(r"`[^`]*`", "", _markdown_source(notebook))
     return len(re.findall(r"(?<!\\)\$\$(?:.|\n)+?\$\$|(?<!\\)\$[^$\n]+?\$", prose))
 
 
@@ -60,8 +62,9 @@ def jupyterlab(tmp_path_factory):
     home = tmp_path_factory.mktemp("jupyterlab")
     work = home / "work"
     work.mkdir()
-    shutil.copy(ROOT / "notebooks" / NOTEBOOK, work / NOTEBOOK)
-    shutil.copy(ROOT / "notebooks" / NOTEBOOK, work / LIVE_NOTEBOOK)  # its own kernel session
+    for notebook in NOTEBOOKS:
+        shutil.copy(ROOT / "notebooks" / notebook, work / notebook)
+    shutil.copy(ROOT / "notebooks" / "figure2.ipynb", work / LIVE_NOTEBOOK)  # its own kernel
     # Render every cell, not only those on screen (JupyterLab 4 windows long notebooks).
     tracker = home / "settings" / "@jupyterlab" / "notebook-extension"
     tracker.mkdir(parents=True)
@@ -103,61 +106,82 @@ def jupyterlab(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def rendered_notebook(jupyterlab, browser):
-    """The notebook opened in JupyterLab: (visible text, counts of rendered math, blocked)."""
+def rendered(jupyterlab, browser):
+    """Every notebook opened in JupyterLab: {name: (visible text, math counts)}, blocked."""
     from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
-    blocked = []
+    blocked, shown = [], {}
     context = offline_context(browser, 1366, blocked)
     try:
         tab = context.new_page()
-        tab.goto(f"{jupyterlab}/lab/tree/{NOTEBOOK}?token={TOKEN}")
-        tab.locator(".jp-Notebook .jp-MarkdownCell").first.wait_for(timeout=120000)
-        # every Markdown cell rendered (an unrendered one shows its editor)
-        tab.wait_for_function(
-            "() => Array.from(document.querySelectorAll('.jp-Notebook .jp-MarkdownCell'))"
-            ".every(c => c.classList.contains('jp-mod-rendered'))", timeout=120000)
-        try:  # the formulas are typeset after the cells render
-            tab.wait_for_function(f"document.querySelectorAll('{FORMULA}').length >= "
-                                  f"{_formula_count()}", timeout=30000)
-        except PlaywrightTimeout:
-            pass  # the assertions below say what is missing
-        text = tab.locator(".jp-Notebook .jp-MarkdownCell").evaluate_all(
-            "cells => cells.map(c => c.innerText).join('\\n')")
-        math = tab.evaluate(
-            f"() => ({{formulas: document.querySelectorAll('{FORMULA}').length,"
-            " errors: document.querySelectorAll('.jp-Notebook .katex-error, "
-            ".jp-Notebook mjx-merror').length})")
+        for notebook in NOTEBOOKS:
+            tab.goto(f"{jupyterlab}/lab/workspaces/read/tree/{notebook}?reset&token={TOKEN}")
+            tab.locator(".jp-Notebook .jp-MarkdownCell").first.wait_for(timeout=120000)
+            tab.wait_for_function(
+                "name => { const panel = [...document.querySelectorAll('.jp-NotebookPanel')]"
+                ".find(p => !p.classList.contains('lm-mod-hidden'));"
+                " return panel && panel.querySelector('.jp-MarkdownCell') &&"
+                " [...document.querySelectorAll('.lm-TabBar-tab.lm-mod-current .lm-TabBar-tabLabel')]"
+                ".some(l => l.textContent.trim() === name) &&"
+                " [...panel.querySelectorAll('.jp-MarkdownCell')]"
+                ".every(c => c.classList.contains('jp-mod-rendered')); }",
+                arg=notebook, timeout=120000)
+            panel = ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook"
+            formula = f"{panel} .katex, {panel} mjx-container"
+            try:  # the formulas are typeset after the cells render
+                tab.wait_for_function(f"document.querySelectorAll('{formula}').length >= "
+                                      f"{_formula_count(notebook)}", timeout=30000)
+            except PlaywrightTimeout:
+                pass  # the assertions below say what is missing
+            text = tab.locator(f"{panel} .jp-MarkdownCell").evaluate_all(
+                "cells => cells.map(c => c.innerText).join('\\n')")
+            math = tab.evaluate(
+                f"() => ({{formulas: document.querySelectorAll('{formula}').length,"
+                f" errors: document.querySelectorAll('{panel} .katex-error, "
+                f"{panel} mjx-merror').length}})")
+            shown[notebook] = (text, math)
     finally:
         context.close()
-    return text, math, blocked
+    return shown, blocked
 
 
-def test_jupyterlab_stays_offline(rendered_notebook):
-    _, _, blocked = rendered_notebook
+def test_jupyterlab_stays_offline(rendered):
+    _, blocked = rendered
     assert not blocked, "requests that left the machine:\n" + "\n".join(blocked)
 
 
-def test_jupyterlab_shows_no_raw_role_and_no_label(rendered_notebook):
-    text, _, _ = rendered_notebook
+def test_every_notebook_is_read():
+    assert "figure2.ipynb" in NOTEBOOKS and len(NOTEBOOKS) >= 14
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS)
+def test_jupyterlab_shows_no_raw_role_and_no_label(rendered, notebook):
+    text, _ = rendered[0][notebook]
     lines = [line for line in text.splitlines() if RAW.search(line)]
-    assert not lines, "raw MyST shown:\n" + "\n".join(lines[:8])
+    assert not lines, f"{notebook}: raw MyST shown:\n" + "\n".join(lines[:8])
 
 
-def test_jupyterlab_shows_the_references_as_the_book_numbers_them(rendered_notebook):
-    text, _, _ = rendered_notebook
-    links = re.findall(r"\[([^\]]+)\]\(#(?:eq|fig)-[\w-]+\)", _markdown_source())
-    assert links, f"{NOTEBOOK} has no reference: pick another notebook"
+@pytest.mark.parametrize("notebook", NOTEBOOKS)
+def test_jupyterlab_shows_the_references_as_the_book_numbers_them(rendered, notebook):
+    text, _ = rendered[0][notebook]
+    links = re.findall(r"\[([^\]]+)\]\(#(?:eq|fig)-[\w-]+\)", _markdown_source(notebook))
     missing = [link for link in links if link not in text]
-    assert not missing, f"references not shown: {missing}"
+    assert not missing, f"{notebook}: references not shown: {missing}"
 
 
-def test_jupyterlab_renders_the_equations(rendered_notebook):
-    _, math, _ = rendered_notebook
-    formulas = _formula_count()
-    assert formulas > 0, f"{NOTEBOOK} has no math: pick another notebook"
-    assert math["errors"] == 0, f"{math['errors']} formulas failed to render"
-    assert math["formulas"] == formulas, f"{math['formulas']} of {formulas} formulas rendered"
+def test_a_notebook_with_references_is_among_them():
+    assert re.search(r"\]\(#eq-", _markdown_source("figure2.ipynb"))
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS)
+def test_jupyterlab_renders_the_equations(rendered, notebook):
+    _, math = rendered[0][notebook]
+    formulas = _formula_count(notebook)
+    assert math["errors"] == 0, f"{notebook}: {math['errors']} formulas failed to render"
+    # at least the count of the source's formulas (a $...$ the count above misses, e.g. in a
+    # table cell, is typeset too)
+    assert math["formulas"] >= formulas, (f"{notebook}: {math['formulas']} of {formulas} "
+                                          "formulas rendered")
 
 
 def test_jupyterlab_sliders_redraw_the_figure_in_a_live_kernel(jupyterlab, browser):
