@@ -1,4 +1,5 @@
-"""crashmodel.book.reconstruction: the tables, numbers, figures and form of the reconstruction page."""
+"""crashmodel.book.reconstruction: the tables, figures and form of the reconstruction page,
+and the numbers its prose states."""
 
 import math
 import warnings
@@ -10,6 +11,7 @@ from matplotlib.figure import Figure
 import crashmodel as cm
 from crashmodel.book import SLIDER_FIGURES
 from crashmodel.book import reconstruction as book
+from prose.reconstruction import page_numbers
 
 LB_PER_IN = 0.45359237 * 9.80665 / 0.0254  # N/m in one lbf/in, from the definitions
 LB_PER_IN2 = LB_PER_IN / 0.0254  # N/m^2 in one lbf/in^2
@@ -32,9 +34,10 @@ def test_input_table_in_both_unit_systems(cars):
         np.testing.assert_allclose(depths, 1000 * car.crush, rtol=1e-14)
 
 
-def test_worked_numbers_close_by_hand(cars):
-    n = book.worked_numbers(*cars, 0.1)
-    for i, car in ((1, cars[0]), (2, cars[1])):
+def test_the_page_numbers_close_by_hand():
+    """The numbers the page's prose states (tests/prose/reconstruction.py) agree by hand."""
+    n = page_numbers()
+    for i, car in enumerate(cm.illustrative_case(), start=1):
         terms = n[f"ACbar{i}_kJ_per_m"] + n[f"BC2bar{i}_kJ_per_m"] + n[f"G{i}_kJ_per_m"]
         assert terms * n[f"L{i}_m"] == pytest.approx(n[f"E{i}_kJ"], rel=1e-13)
         assert n[f"ACbar{i}_kJ_per_m"] == pytest.approx(car.A * n[f"Cbar{i}_m"] / 1e3, rel=1e-14)
@@ -48,13 +51,15 @@ def test_worked_numbers_close_by_hand(cars):
     assert n["vc_kmh"] == pytest.approx(3.6 * n["vc_ms"], rel=1e-14)
     for key in ("crash3", "model", "fixed"):
         e = n[f"e_{key}"]
-        assert n[f"dv1_{key}_ms"] == pytest.approx((1 + e) * n["mu_kg"] * n["vc_ms"] / m1, rel=1e-13)
-        assert n[f"dv2_{key}_ms"] == pytest.approx((1 + e) * n["mu_kg"] * n["vc_ms"] / m2, rel=1e-13)
+        impulse = (1 + e) * n["mu_kg"] * n["vc_ms"]  # [N s]
+        assert n[f"dv1_{key}_ms"] == pytest.approx(impulse / m1, rel=1e-13)
+        assert n[f"dv2_{key}_ms"] == pytest.approx(impulse / m2, rel=1e-13)
         assert n[f"one_plus_e_{key}"] == pytest.approx(1 + e, rel=1e-15)
     assert n["e_crash3"] == 0.0 and n["e_fixed"] == 0.1 and 0 < n["e_model"] < 1
     assert n["force_ratio"] == pytest.approx(n["F1_kN"] / n["F2_kN"], rel=1e-14)
-    assert n["model_increase_percent"] == pytest.approx(100 * n["e_model"], rel=1e-14)
     assert n["bmw_delta0_mm"] < n["delta01_mm"]  # the note's test rebound: a smaller delta0
+    assert n["std_crush_mm"] == pytest.approx(1e3 * cm.ILLUSTRATIVE_SPREAD["std_crush"])
+    assert n["samples"] == cm.ILLUSTRATIVE_SAMPLES
 
 
 def test_restitution_table(cars):
@@ -77,16 +82,14 @@ def test_car_table_matches_the_core(cars):
 
 
 def test_bands_bracket_the_point_values(cars):
-    numbers = book.band_numbers(*cars, 0.1)
-    assert len(numbers) == 3 * 2 * 3 + 5
-    assert numbers["std_crush_mm"] == pytest.approx(1e3 * cm.ILLUSTRATIVE_SPREAD["std_crush"])
-    assert numbers["samples"] == cm.ILLUSTRATIVE_SAMPLES
-    point = book.worked_numbers(*cars, 0.1)
-    for key in ("crash3", "model", "fixed"):
-        for car in (1, 2):
-            p5, p95 = numbers[f"p5_{key}_{car}_kmh"], numbers[f"p95_{key}_{car}_kmh"]
-            assert p5 < numbers[f"median_{key}_{car}_kmh"] < p95
-            assert p5 < point[f"dv{car}_{key}_kmh"] < p95
+    bands = book.band_table(*cars, 0.1)
+    assert bands.shape == (3 * 2, 3)
+    point = book.restitution_table(*cars, 0.1)
+    for (label, car), row in bands.iterrows():
+        p5, median, p95 = (row[f"{name} [km/h]"]
+                           for name in ("5th percentile", "median", "95th percentile"))
+        assert p5 < median < p95
+        assert p5 < point.loc[label, f"Δv {car} [km/h]"] < p95
 
 
 def test_figures_draw_without_warning(cars):
@@ -143,13 +146,13 @@ def test_what_the_page_says_of_the_illustrative_case(cars):
     """The page's claims in words, held against the numbers."""
     car1, car2 = cars
     assert car2.B < car1.B  # "car 2, softer per unit width (B is lower)"
-    n = book.worked_numbers(*cars, cm.ILLUSTRATIVE_RESTITUTION)
+    n = page_numbers()
     assert n["dv1_crash3_kmh"] > n["dv2_crash3_kmh"]  # "the lighter car changes speed more"
     assert car1.mass < car2.mass
-    bands = book.band_numbers(*cars, cm.ILLUSTRATIVE_RESTITUTION)
+    bands = book.band_table(*cars, cm.ILLUSTRATIVE_RESTITUTION)
+    crash3, model = (bands.loc[label] for label in list(book.choices(0.1))[:2])
     # "The two bands do not overlap"
-    assert bands["p95_crash3_1_kmh"] < bands["p5_model_1_kmh"]
-    assert bands["p95_crash3_2_kmh"] < bands["p5_model_2_kmh"]
+    assert (crash3["95th percentile [km/h]"] < model["5th percentile [km/h]"]).all()
     # the model's residual crush lies near the measured averages (the dotted lines)
     assert abs(n["model_residual1_mm"] / n["Cbar1_mm"] - 1) < 0.05
     assert abs(n["model_residual2_mm"] / n["Cbar2_mm"] - 1) < 0.05

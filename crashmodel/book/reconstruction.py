@@ -14,7 +14,6 @@ import ipywidgets as widgets
 import numpy as np
 import pandas as pd
 
-from .. import paper
 from .. import reconstruction as rc
 from ..units import (J_to_kJ, N_per_m2_to_lb_per_in2, N_per_m_to_lb_per_in, N_to_kN, kg_to_lb,
                      lb_per_in2_to_N_per_m2, lb_per_in_to_N_per_m, m_to_mm, mm_to_m, ms_to_kmh)
@@ -22,7 +21,7 @@ from . import style
 from .sliders import Slider, SliderFigure
 
 __all__ = ["CAR_COLOURS", "choices", "input_table", "car_table", "restitution_table",
-           "worked_numbers", "band_table", "band_numbers", "profiles_figure", "delta_v_bands", "entry_form"]
+           "band_table", "profiles_figure", "delta_v_bands", "entry_form"]
 
 FONT_SIZE = 12  # pt: the figures are drawn narrow and large, to stay legible on a phone
 
@@ -99,70 +98,6 @@ def band_table(vehicle1, vehicle2, fixed_restitution, spread=None,
                 "5th percentile [km/h]": float(p5[k, car]), "median [km/h]": float(median[k, car]),
                 "95th percentile [km/h]": float(p95[k, car])}
     return pd.DataFrame(rows).T.rename_axis(["restitution", "car"])
-
-
-def worked_numbers(vehicle1, vehicle2, fixed_restitution) -> dict:
-    """Every number of the page's worked example, by name, in the unit its name ends with.
-
-    Names: ``{quantity}{car}_{unit}`` for each car (1, 2), then the common
-    ones; ``e_model``, ``dv1_model_kmh`` ... for each restitution choice
-    (``crash3``, ``model``, ``fixed``).
-    """
-    numbers = {}
-    for i, car in ((1, vehicle1), (2, vehicle2)):
-        numbers.update({
-            f"m{i}_kg": car.mass, f"L{i}_m": car.damage_width, f"A{i}_N_per_m": car.A,
-            f"B{i}_N_per_m2": car.B, f"A{i}_lb_per_in": N_per_m_to_lb_per_in(car.A),
-            f"B{i}_lb_per_in2": N_per_m2_to_lb_per_in2(car.B),
-            f"Cbar{i}_mm": m_to_mm(car.average_crush), f"Cbar{i}_m": car.average_crush,
-            f"C2bar{i}_m2": car.mean_square_crush,
-            **{f"{term}{i}_kJ_per_m": J_to_kJ(value)
-               for term, value in zip(("ACbar", "BC2bar", "G"), car.energy_terms)},
-            f"E{i}_kJ": J_to_kJ(car.crush_energy), f"E{i}_J": car.crush_energy,
-            f"EBS{i}_kmh": ms_to_kmh(car.equivalent_barrier_speed),
-            f"F{i}_kN": N_to_kN(car.peak_force), f"delta0{i}_mm": m_to_mm(car.model.recoverable_crush),
-            f"v0{i}_kmh": ms_to_kmh(car.model.limit_speed),
-            f"crush_min{i}_mm": m_to_mm(float(car.crush.min())),
-            f"crush_max{i}_mm": m_to_mm(float(car.crush.max())),
-        })
-    analyses = dict(zip(("crash3", "model", "fixed"),
-                        _analyses(vehicle1, vehicle2, fixed_restitution).values()))
-    first = analyses["crash3"]
-    numbers.update({"E_kJ": J_to_kJ(first.absorbed_energy), "E_J": first.absorbed_energy,
-                    "mu_kg": first.reduced_mass, "vc_ms": first.closing_speed,
-                    "vc_kmh": ms_to_kmh(first.closing_speed), "force_ratio": first.force_ratio})
-    for key, r in analyses.items():
-        numbers.update({f"e_{key}": r.restitution, f"one_plus_e_{key}": 1.0 + r.restitution,
-                        f"dv1_{key}_kmh": ms_to_kmh(float(r.delta_v[0])),
-                        f"dv2_{key}_kmh": ms_to_kmh(float(r.delta_v[1])),
-                        f"dv1_{key}_ms": float(r.delta_v[0]), f"dv2_{key}_ms": float(r.delta_v[1])})
-    model = rc.model_impact(vehicle1, vehicle2)
-    numbers.update({"model_Fm_kN": N_to_kN(model.peak_force),
-                    "model_residual1_mm": m_to_mm(float(model.residual_crush[0])),
-                    "model_residual2_mm": m_to_mm(float(model.residual_crush[1])),
-                    "model_increase_percent": 100.0 * model.restitution,
-                    "bmw_delta0_mm": m_to_mm(paper.bmw_325i().recoverable_crush)})
-    return numbers
-
-
-def band_numbers(vehicle1, vehicle2, fixed_restitution) -> dict:
-    """The percentiles of :func:`band_table` by name, ``{p5|median|p95}_{choice}_{car}_kmh``.
-
-    With them the standard deviations of the illustrative case (``std_A_percent``,
-    ``std_B_percent``, ``std_crush_mm``, ``std_mass_kg``) and the number of ``samples``.
-    """
-    table = band_table(vehicle1, vehicle2, fixed_restitution)
-    keys = dict(zip(choices(fixed_restitution), ("crash3", "model", "fixed")))
-    columns = {"5th percentile [km/h]": "p5", "median [km/h]": "median",
-               "95th percentile [km/h]": "p95"}
-    numbers = {f"{columns[column]}_{keys[label]}_{car.replace('car ', '')}_kmh": value
-               for (label, car), row in table.iterrows() for column, value in row.items()}
-    spread = rc.ILLUSTRATIVE_SPREAD
-    numbers.update({"std_A_percent": 100.0 * spread["relative_std_A"],
-                    "std_B_percent": 100.0 * spread["relative_std_B"],
-                    "std_crush_mm": m_to_mm(spread["std_crush"]),
-                    "std_mass_kg": spread["std_mass"], "samples": rc.ILLUSTRATIVE_SAMPLES})
-    return numbers
 
 
 # ----------------------------------------------------------------------

@@ -9,7 +9,7 @@ from crashmodel import J_to_kJ, N_per_m_to_kN_per_m, N_to_kN, m_to_mm, ms_to_kmh
 from prose import claim
 
 
-def _numbers() -> dict:
+def page_numbers() -> dict:
     """Every number the page states, by name, in the unit its name ends with."""
     test = page.shipped_test()
     car = test.vehicle()
@@ -68,7 +68,7 @@ def _numbers() -> dict:
 
 
 def claims():
-    n = _numbers()
+    n = page_numbers()
     return [
         claim("# A real crash test: NHTSA test {}", n["test"]),
         claim("the sum of the load cells at CFC {}, and integrates", n["cfc"]),

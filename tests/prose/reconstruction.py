@@ -8,7 +8,7 @@ from crashmodel import J_to_kJ, N_to_kN, m_to_mm, ms_to_kmh
 from prose import claim
 
 
-def _numbers() -> dict:
+def page_numbers() -> dict:
     """Every number the page states, by name, in the unit its name ends with.
 
     ``{quantity}{car}_{unit}`` for each car (1, 2), then the common ones, and
@@ -68,7 +68,7 @@ def _numbers() -> dict:
 
 
 def claims():
-    n = _numbers()
+    n = page_numbers()
     return [
         claim('Car 1 is crushed by {:.0f} to {:.0f} mm, car 2, softer per unit width ($B$ is '
               'lower), by {:.0f} to {:.0f} mm.',
