@@ -26,7 +26,8 @@ def claims():
     returned_kJ = [cm.J_to_kJ(car.returned_energy(speed, c)) for c in order]
     restitution = [car.restitution(speed, c) for c in order]
     fastest = cm.kmh_to_ms(FASTEST_KMH)
-    loading_ms = cm.s_to_ms(cm.contact_duration(car, speed, "present")) / 2  # [(44)]: equal halves
+    # (44): the present model unloads for exactly as long as it loads
+    loading_ms = cm.s_to_ms(cm.contact_duration(car, speed, "present")) / 2
     unloading_ms = {c: cm.s_to_ms(cm.contact_duration(car, speed, c)) - loading_ms
                     for c in ("mchenry", "smac")}
     return [
@@ -35,9 +36,9 @@ def claims():
         claim("$g$ = {} m/s²", _grouped(cm.STANDARD_GRAVITY, 5)),
         claim("draws a {:.0f} km/h impact with the class's limit speed of {:.1f} km/h",
               impact_kmh, cm.ms_to_kmh(car.limit_speed)),
-        claim("At {:.0f} km/h all three conventions crush the car to {:.0f} mm and leave {:.0f} mm,"
-              " yet they give back {:.1f}, {:.1f} and {:.1f} kJ (present, SMAC, McHenry), for $e$"
-              " = {:.3f}, {:.3f} and {:.3f}.", impact_kmh, cm.m_to_mm(car.maximal_crush(speed)),
+        claim("At {:.0f} km/h all three conventions crush the car to {:.0f} mm and leave "
+              "{:.0f} mm, yet they give back {:.1f}, {:.1f} and {:.1f} kJ (present, SMAC, "
+              "McHenry), for $e$ = {:.3f}, {:.3f} and {:.3f}.", impact_kmh, cm.m_to_mm(car.maximal_crush(speed)),
               cm.m_to_mm(car.residual_crush(speed)), *returned_kJ, *restitution),
         claim("Its rebound speed is $v_0$, {:.1f} km/h, at every impact",
               cm.ms_to_kmh(car.rebound_speed(speed, "present"))),
@@ -45,6 +46,7 @@ def claims():
               cm.ms_to_kmh(car.rebound_speed(fastest, "smac")),
               cm.ms_to_kmh(car.rebound_speed(fastest, "mchenry")), FASTEST_KMH),
         claim("lasts exactly as long as its loading, {:.1f} ms,", loading_ms),
-        claim("end after about {:.0f} and {:.0f} ms,", unloading_ms["mchenry"], unloading_ms["smac"]),
+        claim("end after about {:.0f} and {:.0f} ms,", unloading_ms["mchenry"],
+              unloading_ms["smac"]),
         claim("returned energy and crush to better than {}.", AGREEMENT),
     ]
