@@ -39,7 +39,8 @@ def claims():
         claim("At {:.0f} km/h all three conventions crush the car to {:.0f} mm and leave "
               "{:.0f} mm, yet they give back {:.1f}, {:.1f} and {:.1f} kJ (present, SMAC, "
               "McHenry), for $e$ = {:.3f}, {:.3f} and {:.3f}.", impact_kmh,
-              cm.m_to_mm(car.maximal_crush(speed)), cm.m_to_mm(car.residual_crush(speed)), *returned_kJ, *restitution),
+              cm.m_to_mm(car.maximal_crush(speed)), cm.m_to_mm(car.residual_crush(speed)),
+              *returned_kJ, *restitution),
         claim("Its rebound speed is $v_0$, {:.1f} km/h, at every impact",
               cm.ms_to_kmh(car.rebound_speed(speed, "present"))),
         claim("to {:.1f} and {:.1f} km/h at {:.0f} km/h.",
