@@ -44,9 +44,9 @@ DOMAIN = {
                    "by a 1e12 kg car"),
     "stiffness": Bounds(1.0, 1e12, "N/m",
                         "from a spring a finger compresses to a rigid barrier's 1e12 N/m; the "
-                        "note's cars have 0.46-2.6 MN/m"),
+                        "note's cars and classes have 0.15-2.6 MN/m"),
     "limit speed": Bounds(1e-9, 30.0, "m/s",
-                          "the note's classes rebound at 3-4 m/s; 1e-9 m/s is a barrier that "
+                          "the note's classes rebound at 2.2-4.3 m/s; 1e-9 m/s is a barrier that "
                           "returns nothing"),
     "speed": Bounds(0.0, 100.0, "m/s",
                     "from rest to 360 km/h, well past any crash test (56-80 km/h)"),
@@ -59,8 +59,8 @@ DOMAIN = {
     "positive crush": Bounds(1e-6, 100.0, "m", "a micrometre, below any measurement, to 100 m"),
     "measured crush": Bounds(-100.0, 100.0, "m", "a measured crush may dip below zero by noise"),
     "width": Bounds(0.05, 20.0, "m", "a bicycle tyre to the side of an articulated bus"),
-    "crash A": Bounds(1.0, 1e9, "N/m", "the note's classes have 45-62 kN/m"),
-    "crash B": Bounds(1.0, 1e12, "N/m^2", "the note's classes have 0.23-0.39 MN/m^2"),
+    "crash A": Bounds(1.0, 1e9, "N/m", "the note's classes have 45-67 kN/m"),
+    "crash B": Bounds(1.0, 1e12, "N/m^2", "the note's classes have 0.23-0.87 MN/m^2"),
     "energy": Bounds(0.0, 1e20, "J", "above any kinetic energy (5e15 J) or CRASH3 energy (2e19 J) "
                                      "the other domains allow"),
     "force": Bounds(-1e14, 1e14, "N", "the stiffest car at the largest crush; noise may dip below 0"),
