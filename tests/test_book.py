@@ -465,11 +465,15 @@ def test_page_in_a_real_browser(browser, site_url, page, screen):
             "Array.from(document.querySelectorAll('.bd-article img'))"
             ".filter(i => i.src.includes('/_images/') && i.getClientRects().length)"
             ".map(i => ({src: i.src.split('/').pop().slice(0, 12), natural: i.naturalWidth,"
-            " css: +(i.getAttribute('width') || i.naturalWidth),"
-            " shown: i.getBoundingClientRect().width}))")
+            " css: parseFloat(i.style.width) || +i.getAttribute('width') || i.naturalWidth,"
+            " shown: i.getBoundingClientRect().width,"
+            " aspect: i.getBoundingClientRect().height / i.getBoundingClientRect().width"
+            " * i.naturalWidth / i.naturalHeight}))")
         # crisp at any zoom up to 2x: twice the pixels of the size the page gives the image
         blurred = [f for f in figures if f["natural"] < 1.95 * f["css"]]
         assert not blurred, f"figures stored at 1x: {blurred}"
+        distorted = [f for f in figures if abs(f["aspect"] - 1) > 0.02]
+        assert not distorted, f"figures shown squeezed or stretched: {distorted}"
         if screen == "phone":  # the width tests/test_figure_text.py counts on
             narrow = [f for f in figures if f["shown"] < min(f["css"], PHONE_COLUMN_PX) - 1]
             assert not narrow, f"figures shown narrower than {PHONE_COLUMN_PX} px: {narrow}"
