@@ -30,7 +30,6 @@ __all__ = ["shipped_test", "history", "pulse_figure", "force_crush_figure",
            "crush_profile_figure", "coefficients_figure"]
 
 WIDTH_PX = style.COLUMN_PX  # every figure of the page
-FONT = style.FONT_PT + 1  # labels and ticks [pt]: the page's figures are tall, taller text
 TIME_SHOWN_MS = 200.0  # the pulse figure's time axis [ms]
 B0_RANGE_KMH = (0.5, 15.0)  # the b0 axis and slider of the coefficient figure [km/h]
 DEFAULT_CFC = 60
@@ -49,10 +48,9 @@ def history(cfc=DEFAULT_CFC):
 
 
 def _axes_style(ax, xlabel, ylabel):
-    ax.set_xlabel(xlabel, fontsize=FONT)
-    ax.set_ylabel(ylabel, fontsize=FONT)
-    ax.tick_params(labelsize=FONT)
-    style.grid(ax)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    style.grid(ax)  # the book's grid and text sizes
 
 
 def pulse_figure(filter_class=1):
@@ -81,7 +79,7 @@ def pulse_figure(filter_class=1):
     _axes_style(pulse_ax, "", "deceleration [g]")
     _axes_style(speed_ax, "", "velocity v [km/h]")
     _axes_style(crush_ax, "time since first contact t [ms]", "dynamic crush δ [mm]")
-    pulse_ax.legend(loc="upper right", fontsize=FONT - 1, frameon=False)
+    pulse_ax.legend(loc="upper right", fontsize=style.FONT_PT, frameon=False)
     crush_ax.set_xlim(0.0, TIME_SHOWN_MS)
     pulse_ax.set_ylim(-5.0, style.nice_limit(ms2_to_g(first.barrier_force.max() / first.mass)))
     speed_ax.set_ylim(-15.0, style.nice_limit(ms_to_kmh(first.impact_speed)))
@@ -154,12 +152,12 @@ def force_crush_figure():
     peak_kN = N_to_kN(max(h.barrier_force.max(), h.inertial_force.max()))
     whole.set_xlim(0.0, _round_up(m_to_mm(regression_model.maximal_crush(h.impact_speed)), 100.0))
     whole.set_ylim(0.0, _round_up(peak_kN, 100.0) + 400.0)  # room for the legend
-    whole.legend(loc="upper left", fontsize=FONT - 2, frameon=False)
+    whole.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False)
     # unloading: from a quarter below the crush at separation to just past the maximal crush
     low = m_to_mm(h.crush_at_separation) - 0.5 * m_to_mm(h.recovered_crush)
     unloading.set_xlim(_round_up(low, 20.0) - 20.0, _round_up(m_to_mm(h.maximal_crush), 20.0))
     unloading.set_ylim(0.0, _round_up(peak_kN, 100.0))
-    unloading.set_title("unloading, enlarged", fontsize=FONT, loc="left")
+    unloading.set_title("unloading, enlarged", fontsize=style.FONT_PT, loc="left")
     return figure
 
 
@@ -191,7 +189,7 @@ def crush_profile_figure():
     _axes_style(ax, "position across the damaged front [mm]", "crush [mm]")
     ax.set_xlim(-50.0, positions[-1] + 50.0)
     ax.set_ylim(0.0, _round_up(m_to_mm(crush["maximal_dynamic_crush"]), 100.0))
-    ax.legend(loc="upper left", bbox_to_anchor=(-0.02, -0.16), fontsize=FONT - 1, frameon=False)
+    ax.legend(loc="upper left", bbox_to_anchor=(-0.02, -0.16), fontsize=style.FONT_PT, frameon=False)
     return figure
 
 
@@ -239,9 +237,9 @@ def coefficients_figure(b0_kmh=CONVENTIONAL_B0_KMH):
         moving.append((now, field, scale))
         _axes_style(ax, "", label)
         ax.set_ylim(0.0, style.nice_limit(max(values.max(), *ax.get_ylim())))
-    axes[-1].set_xlabel("b0, speed without residual crush [km/h]", fontsize=FONT)
+    axes[-1].set_xlabel("b0, speed without residual crush [km/h]", fontsize=style.FONT_PT)
     axes[-1].set_xlim(0.0, B0_RANGE_KMH[1])
-    axes[0].legend(loc="upper left", fontsize=FONT - 2, frameon=False, ncol=2)
+    axes[0].legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False, ncol=2)
 
     def update(b0_kmh):
         c = coefficients(b0_kmh)

@@ -23,7 +23,6 @@ from .sliders import Slider, SliderFigure
 __all__ = ["CAR_COLOURS", "choices", "input_table", "car_table", "restitution_table",
            "band_table", "profiles_figure", "delta_v_bands", "entry_form"]
 
-FONT_SIZE = style.FONT_PT  # labels and ticks [pt]
 
 #: Colours of car 1 and car 2: those of their Table 2 classes elsewhere in the book.
 CAR_COLOURS = tuple(style.CLASS_COLOURS[size_class - 1] for size_class in rc.ILLUSTRATIVE_CLASSES)
@@ -108,7 +107,6 @@ def profiles_figure(vehicle1, vehicle2):
     model = rc.model_impact(vehicle1, vehicle2)
     figure = style.figure(style.COLUMN_PX, 480, left=0.13, bottom=0.13, top=0.97, right=0.97)
     ax = figure.add_subplot()
-    ax.tick_params(labelsize=FONT_SIZE)
     for i, car in enumerate((vehicle1, vehicle2)):
         position = np.linspace(0.0, car.damage_width, car.crush.shape[-1])
         depth = m_to_mm(car.crush)
@@ -123,10 +121,10 @@ def profiles_figure(vehicle1, vehicle2):
     top = max(float(m_to_mm(car.crush.max())) for car in (vehicle1, vehicle2))
     ax.set_ylim(0.0, 100.0 * np.ceil(1.75 * top / 100.0))  # headroom for the legend [mm]
     ax.set_xlim(0.0, max(vehicle1.damage_width, vehicle2.damage_width))
-    ax.set_xlabel("position across the damaged front [m]", fontsize=FONT_SIZE)
-    ax.set_ylabel("residual crush [mm]", fontsize=FONT_SIZE)
+    ax.set_xlabel("position across the damaged front [m]")
+    ax.set_ylabel("residual crush [mm]")
     style.grid(ax)
-    ax.legend(loc="upper center", ncol=2, fontsize=FONT_SIZE - 1, frameon=False,
+    ax.legend(loc="upper center", ncol=2, fontsize=style.SMALL_PT, frameon=False,
               columnspacing=1.0, handlelength=1.8)
     return figure
 
@@ -155,7 +153,6 @@ def delta_v_bands(vehicle1=None, vehicle2=None, fixed_restitution=rc.ILLUSTRATIV
 
     figure = style.figure(style.COLUMN_PX, 480, left=0.13, bottom=0.13, top=0.97, right=0.97)
     ax = figure.add_subplot()
-    ax.tick_params(labelsize=FONT_SIZE)
     groups = np.arange(3)
     width = 0.36
     bars, whiskers, labels = [], [], []
@@ -166,13 +163,13 @@ def delta_v_bands(vehicle1=None, vehicle2=None, fixed_restitution=rc.ILLUSTRATIV
         whiskers.append([ax.plot([xi, xi], [0.0, 0.0], color="black", linewidth=1.4)[0]
                          for xi in x])
     for group in groups:
-        labels.append(ax.text(group, 0.0, "", ha="center", va="bottom", fontsize=FONT_SIZE))
+        labels.append(ax.text(group, 0.0, "", ha="center", va="bottom", fontsize=style.FONT_PT))
     ax.set_xticks(groups, ["CRASH3\n(e = 0)", "the note's\nmodel", "fixed e"])
     ax.set_xlim(-0.6, 2.6)
-    ax.set_ylabel("speed change Δv [km/h]", fontsize=FONT_SIZE)
+    ax.set_ylabel("speed change Δv [km/h]")
     style.grid(ax, axis="y")
     ax.plot([], [], color="black", linewidth=1.4, label="5th to 95th percentile")
-    ax.legend(loc="upper left", fontsize=FONT_SIZE - 1, frameon=False)
+    ax.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False)
     cache = {}  # the bands already drawn: (standard deviations, restitution choice) -> km/h
 
     def bands(std_A_percent, std_B_percent, std_crush_mm, std_mass_kg, fixed):
