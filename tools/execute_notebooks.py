@@ -13,6 +13,8 @@ import sys
 from pathlib import Path
 
 import nbformat
+import zmq
+from jupyter_client.manager import KernelManager
 from nbclient import NotebookClient
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -20,10 +22,17 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def execute(path: Path) -> None:
     notebook = nbformat.read(path, as_version=4)
-    client = NotebookClient(notebook, timeout=300, kernel_name="python3",
+    # CurveZMQ keys for the kernel, as the book build gives them (book/_ext/book_site.py)
+    manager = KernelManager(kernel_name="python3",
+                            transport_encryption="auto" if zmq.has("curve") else "disabled")
+    client = NotebookClient(notebook, km=manager, timeout=300, kernel_name="python3",
                             resources={"metadata": {"path": str(path.parent)}},
                             record_timing=False)
-    client.execute()
+    try:
+        client.execute()
+    finally:
+        if manager.has_kernel:  # a kernel manager passed in is the caller's to shut down
+            manager.shutdown_kernel()
     for cell in notebook.cells:
         cell.metadata.pop("execution", None)
     nbformat.write(notebook, path)
