@@ -161,6 +161,21 @@ def test_jupyterlab_shows_no_raw_role_and_no_label(rendered, notebook):
     assert not lines, f"{notebook}: raw MyST shown:\n" + "\n".join(lines[:8])
 
 
+def _bibliography_keys() -> list[str]:
+    bib = (ROOT / "book" / "references.bib").read_text(encoding="utf-8")
+    return re.findall(r"^@\w+\{([^,]+),", bib, flags=re.M)
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS)
+def test_jupyterlab_shows_no_citation_key(rendered, notebook):
+    """jupyterlab-myst cannot resolve {cite} (no bibliography): it shows the key, flagged."""
+    text, _ = rendered[0][notebook]
+    keys = _bibliography_keys()
+    assert len(keys) >= 5, keys
+    shown = [key for key in keys if key in text]
+    assert not shown, f"{notebook}: citation keys shown instead of a reference: {shown}"
+
+
 @pytest.mark.parametrize("notebook", NOTEBOOKS)
 def test_jupyterlab_shows_the_references_as_the_book_numbers_them(rendered, notebook):
     text, _ = rendered[0][notebook]

@@ -74,7 +74,7 @@ def claims():
         claim("the sum of the load cells at CFC {}, and integrates", n["cfc"]),
         claim('NHTSA test {} is the {:.0f} Toyota Camry LE of the New Car Assessment '
               'Program, driven at {:.2f} km/h into a rigid barrier faced with {:.0f} load cells'
-              ' {{cite:p}}`nhtsa-vcdb`.',
+              ' ([NHTSA Vehicle Crash Test Database](../book/references.md)).',
               n["test"], n["model_year"], n["speed_kmh"], n["cells"]),
         claim('parses only the EV5: {:.0f} instrumentation records',
               n["records"]),
