@@ -4,11 +4,15 @@ Starts a Jupyter server (offline, a free localhost port, a random token) on a
 temporary copy of ``notebooks/``, opens each slider notebook in JupyterLab in
 Debian's Chromium with Playwright, runs all cells, then moves the sliders
 with the keyboard (arrow keys on a focused handle) and the mouse (fast drags),
-and times each move from the input event to the new figure painted: the
-figure's ``<img>`` changes (a new element or a new ``src``), the image is
-decoded (``img.decode()``), and two ``requestAnimationFrame`` callbacks have
-run.  A move is over when no new image has been painted for ``QUIET_MS``; its
-time is from its last input event to the last image painted.
+and times each move from the input event to the new figure painted.  Painted
+is the ``renderTime`` Chromium reports for the figure's ``<img>`` through the
+Element Timing API (the presentation time of the first frame that shows the
+new picture); for comparison with earlier runs each picture is also timed the
+older, more conservative way: the ``<img>`` changes (a new element or a new
+``src``), it is decoded (``img.decode()``) and two ``requestAnimationFrame``
+callbacks have run, which lands one frame after the paint.  A move is over
+when no new image has been painted for ``QUIET_MS``; its time is from its last
+input event to the last image painted.
 
 Each move also splits its time at the page's WebSocket: input → first message
 sent to the kernel, → the largest message back (the new picture), → the image
@@ -73,7 +77,12 @@ def build(row: str):
 # Recorded in the page from its first script on: input events, WebSocket traffic
 # and every figure image painted.
 INIT_SCRIPT = r"""
-window.__bench = {inputs: [], ws: [], paints: []};
+window.__bench = {inputs: [], ws: [], paints: [], elements: []};
+// Element Timing: when each new picture of a figure <img> was presented on screen
+new PerformanceObserver(list => {
+  for (const e of list.getEntries())
+    if (e.identifier === 'bench-figure') window.__bench.elements.push({load: e.loadTime, render: e.renderTime});
+}).observe({type: 'element', buffered: true});
 for (const type of ['keydown', 'pointerdown', 'pointermove', 'pointerup']) {
   document.addEventListener(type, e => window.__bench.inputs.push({t: e.timeStamp, type}),
                             {capture: true, passive: true});
@@ -94,6 +103,7 @@ window.WebSocket = class extends NativeWebSocket {
 window.__benchWatch = root => {
   const seen = new WeakMap();
   const painted = img => {
+    img.setAttribute('elementtiming', 'bench-figure');
     const src = img.getAttribute('src');
     if (!src || seen.get(img) === src) return;
     seen.set(img, src);
@@ -101,7 +111,7 @@ window.__benchWatch = root => {
     img.decode().then(() => {
       const decoded = performance.now();
       requestAnimationFrame(() => requestAnimationFrame(painted => {
-        window.__bench.paints.push({change, decoded, painted, img, src,
+        window.__bench.paints.push({change, decoded, frames: painted, img, src,
                                     width: img.naturalWidth, height: img.naturalHeight});
       }));
     }, () => {});  // replaced before it was decoded: never painted
@@ -117,7 +127,10 @@ window.__benchWatch = root => {
   });
   observer.observe(root, {subtree: true, childList: true, attributes: true,
                           attributeFilter: ['src']});
-  root.querySelectorAll('img').forEach(img => seen.set(img, img.getAttribute('src')));
+  root.querySelectorAll('img').forEach(img => {
+    img.setAttribute('elementtiming', 'bench-figure');
+    seen.set(img, img.getAttribute('src'));
+  });
 };
 // Resolves when a move that ended at `since` has painted and then nothing new for quiet ms.
 window.__benchSettled = (since, quiet, timeout) => new Promise(resolve => {
@@ -125,10 +138,11 @@ window.__benchSettled = (since, quiet, timeout) => new Promise(resolve => {
   const poll = () => {
     const now = performance.now();
     const after = window.__bench.paints.filter(p => p.change > since);
-    const last = after.length ? after[after.length - 1].painted : null;
+    const last = after.length ? after[after.length - 1].frames : null;
     if ((last !== null && now - last >= quiet) || now - start > timeout) {
       const ws = window.__bench.ws.filter(m => m.t > since);
-      resolve({paints: after.map(({img, ...p}) => ({...p, src: p.src.length})), ws});
+      const elements = window.__bench.elements.filter(e => e.load > since);
+      resolve({paints: after.map(({img, ...p}) => ({...p, src: p.src.length})), ws, elements});
     } else setTimeout(poll, 20);
   };
   poll();
@@ -199,7 +213,8 @@ def jupyter_server(notebooks: list[str], root: Path = ROOT):
 @dataclass
 class Move:
     kind: str  # "key" or "drag"
-    total_ms: float  # last input event -> last image painted
+    total_ms: float  # last input event -> last image painted (Element Timing renderTime)
+    frames_ms: float  # last input event -> last image decoded and two animation frames
     send_ms: float | None  # input -> first WebSocket message to the server
     receive_ms: float | None  # input -> largest WebSocket message back (the picture)
     change_ms: float  # input -> the new image in the page
@@ -242,11 +257,15 @@ def _move_record(kind: str, input_t: float, settled: dict) -> Move | None:
     if not paints:
         return None
     last = paints[-1]
+    # the first presentation of a picture loaded after the last <img> change
+    shown = [e["render"] for e in settled["elements"] if e["load"] >= last["change"] - 1]
+    if not shown:
+        raise RuntimeError("Chromium reported no Element Timing paint for the last picture")
     out = [m for m in settled["ws"] if m["dir"] == "out"]
     inbound = [m for m in settled["ws"] if m["dir"] == "in" and m["t"] <= last["change"]]
     biggest = max(inbound, key=lambda m: m["n"]) if inbound else None
     return Move(
-        kind=kind, total_ms=last["painted"] - input_t,
+        kind=kind, total_ms=min(shown) - input_t, frames_ms=last["frames"] - input_t,
         send_ms=out[0]["t"] - input_t if out else None,
         receive_ms=biggest["t"] - input_t if biggest else None,
         change_ms=last["change"] - input_t, decode_ms=last["decoded"] - input_t,
@@ -479,6 +498,7 @@ def table(runs: list[list[NotebookResult]], kernel_steps: dict) -> tuple[str, bo
     kernel_steps: notebook -> kernel-side step times [s] (benchmarks.run.slider_step_samples).
     """
     header = (f"{'notebook':<22} {'kernel step':>12} {'input → painted med/p95/max':>28} "
+              f"{'2 frames med/p95':>16} "
               f"{'key med':>8} {'drag med':>8} {'held key':>8} │ {'→sent':>6} {'→recv':>6} {'→page':>6} "
               f"{'→dec':>6} {'PNG kB':>7} {'img px':>8} {'n':>3} {'load 1 min':>11} "
               f"{'final':>5}  ok")
@@ -489,6 +509,7 @@ def table(runs: list[list[NotebookResult]], kernel_steps: dict) -> tuple[str, bo
         every = [move for result in results for move in result.moves]
         moves = [m for m in every if m.kind != "burst"]
         med, p95, peak = _stats(m.total_ms for m in moves)
+        frames_med, frames_p95, _ = _stats(m.frames_ms for m in moves)
         burst = _stats(m.total_ms for m in every if m.kind == "burst")[0]
         key = _stats(m.total_ms for m in moves if m.kind == "key")[0]
         drag = _stats(m.total_ms for m in moves if m.kind == "drag")[0]
@@ -504,7 +525,8 @@ def table(runs: list[list[NotebookResult]], kernel_steps: dict) -> tuple[str, bo
         size = results[0].image_size
         lines.append(
             f"{name:<22} {np.median(step):>6.1f}/{np.percentile(step, 95):>5.1f} "
-            f"{med:>12.0f} / {p95:>4.0f} / {peak:>4.0f} ms {key:>5.0f} ms {drag:>5.0f} ms {burst:>5.0f} ms │ "
+            f"{med:>12.0f} / {p95:>4.0f} / {peak:>4.0f} ms {frames_med:>8.0f} / {frames_p95:>4.0f} ms"
+            f" {key:>5.0f} ms {drag:>5.0f} ms {burst:>5.0f} ms │ "
             + " ".join(f"{p:>6.0f}" for p in parts)
             + f" {png_kb:>7.0f} {size[0] if size else 0:>4}x{size[1] if size else 0:<3} {len(moves):>3}"
             f" {min(loads):>5.2f}–{max(loads):<5.2f} {'yes' if final else 'NO':>5}  "
@@ -513,9 +535,10 @@ def table(runs: list[list[NotebookResult]], kernel_steps: dict) -> tuple[str, bo
         lines.extend(f"    note: {note}" for result in results for note in result.notes)
     lines.append(
         f"kernel step: median/p95 [ms] of set value + render PNG, in the benchmark's own process. "
-        f"input → painted (arrow keys and drags): last input event to the last new figure image "
-        f"decoded and two animation frames later (targets: median ≤ {MEDIAN_TARGET_MS:g} ms, p95 ≤ "
-        f"{P95_TARGET_MS:g} ms). →sent/→recv/→page/→dec: medians [ms] from the input to the "
+        f"input → painted (arrow keys and drags): last input event to the presentation of the "
+        f"last new figure image, as Chromium's Element Timing reports it (targets: median ≤ "
+        f"{MEDIAN_TARGET_MS:g} ms, p95 ≤ {P95_TARGET_MS:g} ms). 2 frames: the same moves timed to "
+        f"the image decoded and two animation frames later, as in earlier runs. →sent/→recv/→page/→dec: medians [ms] from the input to the "
         f"first WebSocket message out, the largest message in (the picture), the image in the "
         f"page, decoded. held key: {BURST_KEYS} presses {BURST_INTERVAL_MS} ms apart, last press to "
         f"last picture. final: after every move the figure shows the sliders' last values. "

@@ -27,7 +27,7 @@ The core, one module per idea of the note (numpy, scipy and pandas only):
 - :mod:`crashmodel.domain` -- the declared domain of every input, and ``AccuracyWarning``
 
 The book layer, :mod:`crashmodel.book` (``pip install "crashmodel[book]"``:
-matplotlib and ipywidgets), only draws; the core never imports it.
+matplotlib, ipywidgets and isal), only draws; the core never imports it.
 """
 
 from . import (collinear, crash3_energy, crash_test, domain, filters, fitting, linear_model,

@@ -1,6 +1,7 @@
 """The SliderFigure mechanism itself: both drawing paths give the same picture, the
 live image widget gets it, and the PNG encoder loses nothing."""
 
+import base64
 import io
 
 import numpy as np
@@ -32,6 +33,13 @@ def _pixels(png: bytes) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).astype(int)
 
 
+def _png_of(url: bytes) -> bytes:
+    """The PNG inside a data URL, read the way a browser reads it."""
+    head, _, data = url.partition(b",")
+    assert head == b"data:image/png;base64", head
+    return base64.b64decode(data, validate=True)
+
+
 def test_blitted_and_full_renders_agree():
     blitted, full = _line_figure(True), _line_figure(False)
     for figure in (blitted, full):
@@ -55,10 +63,12 @@ def test_a_move_shows_the_new_picture_in_a_notebook(monkeypatch):
     box = figure.widget()
     # no copy of the start figure: the page shows that one above the sliders
     assert figure.image not in box.children and len(box.children) == 2 and len(shown) == 0
-    assert figure.image.format == "png" and figure.image.width == "320"  # 4 in at 80 dpi
+    assert figure.image.format == "url" and figure.image.width == "320"  # 4 in at 80 dpi
     start = figure.render_png()
     figure.set(slope=0.5)
-    assert len(shown) == 1 and shown[-1].startswith(b"\x89PNG\r\n\x1a\n")
+    assert len(shown) == 1
+    shown[-1] = _png_of(shown[-1])  # a data URL of the PNG
+    assert shown[-1].startswith(b"\x89PNG\r\n\x1a\n")
     assert box.children[-1] is figure.image and len(box.children) == 3
     assert figure.readout.value == "slope 0.5"
     # the picture sent is the figure at the new value, drawn afresh elsewhere
@@ -110,3 +120,18 @@ def test_every_start_value_is_a_slider_position(name):
         assert slider.value == spec.value and slider.max == spec.maximum
         # the grid starts at most one step below the range the figure is tested over
         assert spec.minimum - spec.step < slider.min <= spec.minimum + 1e-9, key
+
+
+def test_png_data_url_holds_the_png_and_refuses_other_bytes():
+    png = sliders.encode_png(np.full((3, 5, 4), 200, dtype=np.uint8))
+    url = sliders.png_data_url(png)
+    assert url.isascii() and _png_of(url) == png
+    with pytest.raises(ValueError, match="not a PNG"):
+        sliders.png_data_url(b"GIF89a")
+
+
+@pytest.mark.parametrize("bad", [np.zeros((4, 5, 3), np.uint8), np.zeros((4, 5, 4), np.float64),
+                                 np.zeros((0, 5, 4), np.uint8), np.zeros((20, 4), np.uint8)])
+def test_png_encoder_refuses_what_is_not_an_rgba_picture(bad):
+    with pytest.raises(ValueError, match=r"\(height, width, 4\) uint8"):
+        sliders.encode_png(bad)

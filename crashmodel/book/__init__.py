@@ -1,6 +1,6 @@
 """The book layer: the figures of the book, drawn from the core, with sliders.
 
-Needs matplotlib and ipywidgets, the ``[book]`` extra::
+Needs matplotlib, ipywidgets and isal (a fast deflate), the ``[book]`` extra::
 
     pip install "crashmodel[book]"
 
@@ -17,10 +17,11 @@ slider figure of the book.
 
 try:
     import ipywidgets  # noqa: F401
+    import isal  # noqa: F401
     import matplotlib  # noqa: F401
 except ImportError as exc:
     raise ImportError(
-        f"crashmodel.book draws the book's figures and needs matplotlib and ipywidgets "
+        f"crashmodel.book draws the book's figures and needs matplotlib, ipywidgets and isal "
         f"({exc.name} is missing): pip install \"crashmodel[book]\""
     ) from exc
 

@@ -4,18 +4,21 @@ A :class:`SliderFigure` owns a matplotlib :class:`~matplotlib.figure.Figure`
 (not managed by pyplot, so it is shown only when asked), a set of
 ``ipywidgets.FloatSlider`` and an ``update`` callback that moves the
 figure's artists to the sliders' values.  Moving a slider runs the callback
-and replaces the PNG bytes of one ``ipywidgets.Image``; the figure is never
-rebuilt.  The bytes travel to the page as a binary buffer of one widget
-message (no base64, no output area re-rendered, nothing sent back), and
-the PNG is written by a small lossless encoder that is several times
-faster than Pillow's on these flat-coloured plots (see
-``benchmarks/live.py`` for the end-to-end timing).
+and replaces the picture in one ``ipywidgets.Image``; the figure is never
+rebuilt.  The picture travels to the page in one widget message as a
+``data:`` URL of the PNG (no output area re-rendered, nothing sent back):
+the browser decodes it in the page, where a blob URL (ipywidgets' way for
+PNG bytes) is fetched through the browser's network process first, about
+7 ms more per move on a 2-core machine.  The PNG is written by a small
+lossless encoder that is several times faster than Pillow's on these
+flat-coloured plots (see ``benchmarks/live.py`` for the end-to-end timing).
 
-Needs matplotlib and ipywidgets (``pip install "crashmodel[book]"``).
+Needs matplotlib, ipywidgets and isal (``pip install "crashmodel[book]"``).
 """
 
 from __future__ import annotations
 
+import base64
 import itertools
 import math
 import struct
@@ -26,10 +29,11 @@ from typing import Callable
 import ipywidgets as widgets
 import numpy as np
 from IPython import get_ipython
+from isal import isal_zlib
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-__all__ = ["Slider", "SliderFigure", "encode_png"]
+__all__ = ["Slider", "SliderFigure", "encode_png", "png_data_url"]
 
 MAX_WIDTH_PX = 660  # widest live figure in a notebook or on a book page [px]
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -52,18 +56,36 @@ def encode_png(rgba: np.ndarray) -> bytes:
     bytes
         An 8-bit PNG: RGB when every pixel is opaque (as in every figure of
         the book), RGBA otherwise.  Rows are stored unfiltered and deflated
-        at zlib level 1: on plots of flat colours that is smaller than
-        Pillow's adaptive row filters and several times faster.
+        by ISA-L (``isal``) at its level 1: on plots of flat colours that is
+        as small as zlib's level 1 and 6-10 times faster (0.2-0.6 ms for a
+        660 px figure), and smaller than Pillow's adaptive row filters.
     """
+    rgba = np.asarray(rgba)
+    if rgba.dtype != np.uint8 or rgba.ndim != 3 or rgba.shape[2] != 4 or 0 in rgba.shape:
+        raise ValueError(f"expected a (height, width, 4) uint8 picture, got {rgba.dtype} "
+                         f"{rgba.shape}")
     height, width, _ = rgba.shape
-    opaque = bool((rgba[:, :, 3] == 255).all())
-    pixels = rgba[:, :, :3] if opaque else rgba
-    rows = np.empty((height, 1 + width * pixels.shape[2]), dtype=np.uint8)
+    opaque = bool(rgba[:, :, 3].min() == 255)
+    channels = 3 if opaque else 4
+    flat = rgba.reshape(height, width * 4)
+    rows = np.empty((height, 1 + width * channels), dtype=np.uint8)
     rows[:, 0] = 0  # filter type "none" on every row
-    rows[:, 1:].reshape(pixels.shape)[...] = pixels  # one strided copy, no temporary
+    if opaque:
+        for channel in range(3):  # three strided copies: 4x faster than one of (h, w, 3)
+            rows[:, 1 + channel::3] = flat[:, channel::4]
+    else:
+        rows[:, 1:] = flat
     header = struct.pack(">2I5B", width, height, 8, 2 if opaque else 6, 0, 0, 0)
     return PNG_SIGNATURE + b"".join(_png_chunk(kind, data) for kind, data in (
-        (b"IHDR", header), (b"IDAT", zlib.compress(rows, 1)), (b"IEND", b"")))
+        (b"IHDR", header), (b"IDAT", isal_zlib.compress(rows, 1)), (b"IEND", b"")))
+
+
+def png_data_url(png: bytes) -> bytes:
+    """A PNG as a ``data:`` URL (ASCII bytes), the value of an ``ipywidgets.Image``
+    whose ``format`` is ``"url"``."""
+    if not png.startswith(PNG_SIGNATURE):
+        raise ValueError("not a PNG: it does not start with the PNG signature")
+    return b"data:image/png;base64," + base64.b64encode(png)
 
 
 @dataclass(frozen=True)
@@ -131,7 +153,7 @@ class SliderFigure:
         # at most the width of a book page's text column, like the static figure above it
         width = min(int(self.figure.get_figwidth() * self.figure.dpi), MAX_WIDTH_PX)
         # joins the panel with the first move's picture (see widget()): never an empty image
-        self.image = widgets.Image(format="png", width=str(width))
+        self.image = widgets.Image(format="url", width=str(width))
         self.panel = widgets.VBox([*self.sliders.values(), self.readout])
         self.readout.value = self._update(**self.values)
         for slider in self.sliders.values():
@@ -150,7 +172,7 @@ class SliderFigure:
     def _show(self) -> None:
         if get_ipython() is None:  # no notebook to show it in (a script or a test)
             return
-        self.image.value = self.render_png()  # one widget message, the PNG as a binary buffer
+        self.image.value = png_data_url(self.render_png())  # one widget message
         if self.image not in self.panel.children:  # the first move: the panel shows it from now on
             self.panel.children = (*self.panel.children, self.image)
 
