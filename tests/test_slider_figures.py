@@ -121,3 +121,31 @@ def test_profile_editor_needs_two_points():
 
     with pytest.raises(ValueError, match="at least two depths"):
         profile_editor([100.0])
+
+
+@pytest.mark.parametrize("name", sorted(BUILDERS))
+def test_kept_backgrounds_are_the_figure_as_drawn_now(name):
+    """A move back to axis ranges shown before reuses that background: it must be what a
+    fresh draw of the static artists gives now, pixel for pixel (the static artists
+    depend on the sliders only through the axis ranges)."""
+    slider_figure = BUILDERS[name]()
+    if not slider_figure.animated:
+        pytest.skip("redraws the whole figure on every move: no background kept")
+    rng = np.random.default_rng(sorted(BUILDERS).index(name))
+    start = slider_figure.values
+    extremes = list(slider_figure.extreme_settings())
+    path = [extremes[0], start, extremes[-1], start]
+    path += [{n: rng.uniform(s.minimum, s.maximum) for n, s in slider_figure.specs.items()}
+             for _ in range(4)]
+    path += [start, extremes[0], extremes[-1]]
+    reused = 0
+    for values in path:
+        slider_figure.set(**values)
+        kept = len(slider_figure._backgrounds)
+        shown = slider_figure.render_png()
+        reused += len(slider_figure._backgrounds) == kept
+        kept_backgrounds = slider_figure._backgrounds.copy()
+        slider_figure._backgrounds.clear()  # a fresh background, drawn now
+        assert slider_figure.render_png() == shown, values
+        slider_figure._backgrounds = kept_backgrounds
+    assert reused >= 3  # the path went back to ranges it had shown

@@ -135,3 +135,25 @@ def test_png_data_url_holds_the_png_and_refuses_other_bytes():
 def test_png_encoder_refuses_what_is_not_an_rgba_picture(bad):
     with pytest.raises(ValueError, match=r"\(height, width, 4\) uint8"):
         sliders.encode_png(bad)
+
+
+def test_backgrounds_kept_are_the_last_ones_shown():
+    figure = Figure(figsize=(2, 2), dpi=50)
+    ax = figure.add_subplot()
+    (line,) = ax.plot([0, 1], [0, 1])
+
+    def update(top):
+        ax.set_ylim(0, top)  # every value its own axis range
+        return ""
+
+    specs = {"top": Slider("top [-]", 1.0, 40.0, 1.0, 1.0)}
+    moving = SliderFigure(figure, specs, update, animated=[line])
+    for top in range(1, sliders.BACKGROUNDS_KEPT + 6):
+        moving.set(top=float(top))
+        moving.render_png()
+    kept = [key[0][1][1] for key in moving._backgrounds]
+    last = list(range(1, sliders.BACKGROUNDS_KEPT + 6))[-sliders.BACKGROUNDS_KEPT:]
+    assert kept == last
+    moving.set(top=float(last[0]))  # shown again: now the newest, nothing drawn afresh
+    moving.render_png()
+    assert [key[0][1][1] for key in moving._backgrounds] == [*last[1:], last[0]]

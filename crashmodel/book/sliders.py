@@ -23,6 +23,7 @@ import itertools
 import math
 import struct
 import zlib
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Callable
 
@@ -36,6 +37,9 @@ from matplotlib.figure import Figure
 __all__ = ["Slider", "SliderFigure", "encode_png", "png_data_url"]
 
 MAX_WIDTH_PX = 660  # widest live figure in a notebook or on a book page [px]
+# cached backgrounds of a blitted figure, one per set of axis ranges (at most 2.2 MB each
+# for the book's largest figure; the ranges are round numbers, so a few cover a session)
+BACKGROUNDS_KEPT = 12
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
@@ -125,9 +129,11 @@ class SliderFigure:
         short HTML readout (or ``""``).
     animated : sequence of matplotlib artists, optional
         The artists ``update`` moves.  When given, a slider move redraws only
-        these over a cached picture of the rest (blitting); the cache is
-        redrawn whenever an axis range changes.  Without it every move
-        redraws the whole figure.
+        these over a cached picture of the rest (blitting).  The rest is
+        drawn once for each set of axis ranges it is shown at and kept (the
+        last ``BACKGROUNDS_KEPT`` of them), so a move back to ranges seen
+        before costs no full draw.  Without it every move redraws the whole
+        figure.
 
     Notes
     -----
@@ -144,8 +150,7 @@ class SliderFigure:
         self.animated = list(animated)
         for artist in self.animated:
             artist.set_animated(True)  # left out of the cached background
-        self._background = None
-        self._background_key = None
+        self._backgrounds = OrderedDict()  # axis ranges -> picture of the static artists
         self.specs = dict(sliders)
         self.sliders = {name: spec.widget() for name, spec in self.specs.items()}
         self._update = update
@@ -199,11 +204,14 @@ class SliderFigure:
             canvas.draw()
             return encode_png(np.asarray(canvas.buffer_rgba()))
         key = tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.figure.axes)
-        if key != self._background_key:
+        if key in self._backgrounds:
+            self._backgrounds.move_to_end(key)
+        else:
             canvas.draw()  # everything but the animated artists
-            self._background = canvas.copy_from_bbox(self.figure.bbox)
-            self._background_key = key
-        canvas.restore_region(self._background)
+            self._backgrounds[key] = canvas.copy_from_bbox(self.figure.bbox)
+            if len(self._backgrounds) > BACKGROUNDS_KEPT:
+                self._backgrounds.popitem(last=False)  # the one shown longest ago
+        canvas.restore_region(self._backgrounds[key])
         for artist in self.animated:
             artist.axes.draw_artist(artist)
         return encode_png(np.asarray(canvas.buffer_rgba()))
