@@ -165,10 +165,16 @@ def jupyter_server(notebooks: list[str], root: Path = ROOT):
         for name in notebooks:
             if (root / "notebooks" / f"{name}.ipynb").is_file():
                 shutil.copy(root / "notebooks" / f"{name}.ipynb", work)
-        # every cell in the page (no windowing), so the slider cell can be found and scrolled to
-        settings = work / ".settings" / "@jupyterlab" / "notebook-extension"
-        settings.mkdir(parents=True)
-        (settings / "tracker.jupyterlab-settings").write_text('{"windowingMode": "none"}')
+        # JupyterLab's own settings, as a reader has them: its default windowing mode
+        # ("contentVisibility") keeps every cell in the page, so the slider cell can be found
+        # and scrolled to, and lets the browser skip laying out and painting the cells off
+        # screen (the "none" mode used before made every frame of a move 2-3 times dearer)
+        windowing = os.environ.get("CRASHMODEL_LIVE_WINDOWING")
+        if windowing:  # for comparison: another mode, e.g. "none"
+            settings = work / ".settings" / "@jupyterlab" / "notebook-extension"
+            settings.mkdir(parents=True)
+            (settings / "tracker.jupyterlab-settings").write_text(
+                '{"windowingMode": "%s"}' % windowing)
         port, token = free_port(), secrets.token_hex(16)
         env = {**os.environ, "JUPYTER_CONFIG_DIR": str(work / ".config"),
                "JUPYTER_RUNTIME_DIR": str(work / ".runtime"), "PYTHONUNBUFFERED": "1",
