@@ -66,7 +66,9 @@ def pulse_figure(filter_class=1):
     figure = style.figure(WIDTH_PX, 760, left=0.13, right=0.97, bottom=0.07, top=0.98)
     figure.subplots_adjust(hspace=0.32)
     pulse_ax, speed_ax, crush_ax = figure.subplots(3, 1, sharex=True)
-    first = history(CFC_CLASSES[0])
+    # every class filtered now (reading the channels is ~0.1 s a class): a slider move
+    # then only redraws, never waits for the archive to be read again
+    first, *_ = [history(cfc) for cfc in CFC_CLASSES]
     (deceleration,) = pulse_ax.plot([], [], color=style.LOADING, linewidth=1.6,
                                     label="car: −a (rear-seat accelerometers)")
     (barrier,) = pulse_ax.plot([], [], color=style.PRESENT, linewidth=1.2,
