@@ -123,11 +123,21 @@ def test_profile_editor_needs_two_points():
         profile_editor([100.0])
 
 
+def _drawn_whole(slider_figure) -> bytes:
+    """The figure drawn from scratch, the moving artists over the rest, as PNG."""
+    canvas = slider_figure.figure.canvas
+    canvas.draw()
+    for artist in slider_figure.animated:
+        artist.axes.draw_artist(artist)
+    return sliders.encode_png(np.asarray(canvas.buffer_rgba()))
+
+
 @pytest.mark.parametrize("name", sorted(BUILDERS))
 def test_kept_backgrounds_are_the_figure_as_drawn_now(name):
-    """A move back to axis ranges shown before reuses that background: it must be what a
-    fresh draw of the static artists gives now, pixel for pixel (the static artists
-    depend on the sliders only through the axis ranges)."""
+    """A move reuses backgrounds (of the whole figure, or of each Axes laid over the figure
+    without Axes) drawn at earlier moves: the picture must be the figure drawn from
+    scratch now, pixel for pixel (the static artists depend on the sliders only through
+    the axis ranges, and the Axes' pictures do not overlap)."""
     slider_figure = BUILDERS[name]()
     if not slider_figure.animated:
         pytest.skip("redraws the whole figure on every move: no background kept")
@@ -144,8 +154,7 @@ def test_kept_backgrounds_are_the_figure_as_drawn_now(name):
         kept = len(slider_figure._backgrounds)
         shown = slider_figure.render_png()
         reused += len(slider_figure._backgrounds) == kept
-        kept_backgrounds = slider_figure._backgrounds.copy()
-        slider_figure._backgrounds.clear()  # a fresh background, drawn now
-        assert slider_figure.render_png() == shown, values
-        slider_figure._backgrounds = kept_backgrounds
+        assert shown == _drawn_whole(slider_figure), values
     assert reused >= 3  # the path went back to ranges it had shown
+    if len(slider_figure.figure.axes) > 1:  # the book's figures of several Axes compose
+        assert slider_figure._composable and slider_figure._pieces

@@ -157,3 +157,54 @@ def test_backgrounds_kept_are_the_last_ones_shown():
     moving.set(top=float(last[0]))  # shown again: now the newest, nothing drawn afresh
     moving.render_png()
     assert [key[0][1][1] for key in moving._backgrounds] == [*last[1:], last[0]]
+
+
+def _two_axes_figure(layout):
+    """Two Axes, stacked ("stacked"), one over the other ("twin"), stacked with a
+    figure title laid over the upper one ("titled") or with nothing in the upper one
+    ("blank"); the lower Axes' y range follows
+    the slider, one range per value."""
+    figure = Figure(figsize=(3, 4), dpi=60)
+    if layout == "twin":
+        upper = figure.add_subplot()
+        lower = upper.twinx()
+    else:
+        upper, lower = figure.subplots(2, 1, gridspec_kw={"hspace": 0.6})
+    if layout == "titled":
+        figure.text(0.5, 0.8, "over the upper Axes", ha="center")
+    if layout == "blank":
+        upper.set_axis_off()  # draws nothing
+    else:
+        upper.plot([0, 1], [1, 0], color="grey")
+    (line,) = lower.plot([0, 1], [0, 1], color="red")
+
+    def update(top):
+        line.set_data([0, 1], [0, top])
+        lower.set_ylim(0, top)
+        return ""
+
+    specs = {"top": Slider("top [-]", 1.0, 40.0, 1.0, 1.0)}
+    return SliderFigure(figure, specs, update, animated=[line])
+
+
+def _drawn_whole(figure: SliderFigure) -> bytes:
+    canvas = figure.figure.canvas
+    canvas.draw()
+    for artist in figure.animated:
+        artist.axes.draw_artist(artist)
+    return sliders.encode_png(np.asarray(canvas.buffer_rgba()))
+
+
+@pytest.mark.parametrize("layout,composes", [("stacked", True), ("blank", True),
+                                             ("twin", False), ("titled", False)])
+def test_axes_are_drawn_one_at_a_time_only_where_they_do_not_overlap(layout, composes):
+    figure = _two_axes_figure(layout)
+    tops = [*range(1, 2 * sliders.BACKGROUNDS_KEPT + 5), 3, 1]
+    for top in tops:
+        figure.set(top=float(top))
+        assert figure.render_png() == _drawn_whole(figure), (layout, top)
+    assert figure._composable is composes
+    if composes:  # the upper Axes drawn once, the lower once a range, the oldest let go
+        drawn = [index for index, _ in figure._pieces]
+        assert drawn.count(0) == 1 and len(drawn) == 2 * sliders.BACKGROUNDS_KEPT
+        assert len(figure._backgrounds) == sliders.BACKGROUNDS_KEPT

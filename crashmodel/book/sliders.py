@@ -33,6 +33,7 @@ from IPython import get_ipython
 from isal import isal_zlib
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.transforms import Bbox
 
 __all__ = ["Slider", "SliderFigure", "encode_png", "png_data_url"]
 
@@ -92,6 +93,17 @@ def png_data_url(png: bytes) -> bytes:
     return b"data:image/png;base64," + base64.b64encode(png)
 
 
+def _pixel_box(extent) -> tuple:
+    """A display-space Bbox as whole pixels (left, bottom, right, top), outward."""
+    return (math.floor(extent.x0), math.floor(extent.y0), math.ceil(extent.x1),
+            math.ceil(extent.y1))
+
+
+def _overlap(a: tuple, b: tuple) -> bool:
+    """Whether two pixel boxes (left, bottom, right, top) share a pixel."""
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
 @dataclass(frozen=True)
 class Slider:
     """What a slider controls: its label (with unit), range, step and start value."""
@@ -132,8 +144,9 @@ class SliderFigure:
         these over a cached picture of the rest (blitting).  The rest is
         drawn once for each set of axis ranges it is shown at and kept (the
         last ``BACKGROUNDS_KEPT`` of them), so a move back to ranges seen
-        before costs no full draw.  Without it every move redraws the whole
-        figure.
+        before costs no full draw; in a figure of several Axes that do not
+        overlap, only the Axes whose ranges changed is drawn again.  Without
+        it every move redraws the whole figure.
 
     Notes
     -----
@@ -151,6 +164,10 @@ class SliderFigure:
         for artist in self.animated:
             artist.set_animated(True)  # left out of the cached background
         self._backgrounds = OrderedDict()  # axis ranges -> picture of the static artists
+        self._pieces = OrderedDict()  # (axes index, its ranges) -> (box, picture of that Axes)
+        self._blank = self._blank_pixels = None  # the figure without its Axes
+        self._figure_boxes = []  # where the figure's own artists (not its Axes) lie
+        self._composable = len(figure.axes) > 1  # False once Axes are found to overlap
         self.specs = dict(sliders)
         self.sliders = {name: spec.widget() for name, spec in self.specs.items()}
         self._update = update
@@ -207,7 +224,8 @@ class SliderFigure:
         if key in self._backgrounds:
             self._backgrounds.move_to_end(key)
         else:
-            canvas.draw()  # everything but the animated artists
+            if not self._compose(key):
+                canvas.draw()  # everything but the animated artists
             self._backgrounds[key] = canvas.copy_from_bbox(self.figure.bbox)
             if len(self._backgrounds) > BACKGROUNDS_KEPT:
                 self._backgrounds.popitem(last=False)  # the one shown longest ago
@@ -215,6 +233,73 @@ class SliderFigure:
         for artist in self.animated:
             artist.axes.draw_artist(artist)
         return encode_png(np.asarray(canvas.buffer_rgba()))
+
+    def _compose(self, key) -> bool:
+        """Put the static artists at axis ranges ``key`` on the canvas, one Axes at a time.
+
+        With several Axes a slider move mostly changes the ranges of one: each Axes'
+        static picture is kept per range (drawn on the figure without Axes, cut to the
+        pixels it changed), and the background is the figure without Axes with each
+        Axes' picture laid over it, so only the Axes whose range changed is drawn
+        again.  That holds only while the Axes' pictures do not overlap each other or
+        the figure's own artists; otherwise this returns False (for good) and the
+        whole figure is drawn.
+        """
+        if not self._composable:
+            return False
+        canvas, figure = self.figure.canvas, self.figure
+        renderer = canvas.get_renderer()
+        if self._blank is None:
+            shown = [ax for ax in figure.axes if ax.get_visible()]
+            for ax in shown:
+                ax.set_visible(False)
+            try:
+                canvas.draw()
+            finally:
+                for ax in shown:
+                    ax.set_visible(True)
+            self._blank = canvas.copy_from_bbox(figure.bbox)
+            self._blank_pixels = np.asarray(canvas.buffer_rgba()).view(np.uint32)[:, :, 0].copy()
+            self._figure_boxes = [_pixel_box(artist.get_window_extent(renderer))
+                                  for artist in figure.get_children()
+                                  if artist is not figure.patch and artist not in figure.axes
+                                  and artist.get_visible()]
+        pieces = []
+        for index, (ax, ranges) in enumerate(zip(figure.axes, key)):
+            if (index, ranges) not in self._pieces:
+                canvas.restore_region(self._blank)
+                ax.apply_aspect()
+                ax.draw(renderer)  # its static artists: Axes.draw leaves out the animated
+                piece = self._piece_drawn(canvas)
+                self._pieces[(index, ranges)] = piece
+                if len(self._pieces) > BACKGROUNDS_KEPT * len(figure.axes):
+                    self._pieces.popitem(last=False)
+            else:
+                self._pieces.move_to_end((index, ranges))
+            piece = self._pieces[(index, ranges)]
+            if piece is not None:  # None: an Axes that draws nothing
+                pieces.append(piece)
+        boxes = [box for box, _ in pieces]
+        if any(_overlap(a, b) for a, b in itertools.combinations(boxes, 2)) or any(
+                _overlap(box, other) for box in boxes for other in self._figure_boxes):
+            self._composable = False
+            return False
+        canvas.restore_region(self._blank)
+        for _, picture in pieces:
+            canvas.restore_region(picture)
+        return True
+
+    def _piece_drawn(self, canvas):
+        """(box, picture) of the pixels the last draw changed on the figure without Axes:
+        box as (left, bottom, right, top) display pixels; None when nothing changed."""
+        changed = np.asarray(canvas.buffer_rgba()).view(np.uint32)[:, :, 0] != self._blank_pixels
+        rows, columns = np.flatnonzero(changed.any(axis=1)), np.flatnonzero(changed.any(axis=0))
+        if rows.size == 0:
+            return None
+        height = changed.shape[0]
+        box = (int(columns[0]), height - int(rows[-1]) - 1, int(columns[-1]) + 1,
+               height - int(rows[0]))
+        return box, canvas.copy_from_bbox(Bbox.from_extents(*box))
 
     def extreme_settings(self):
         """Slider settings at their extremes, for tests.
