@@ -8,8 +8,8 @@ and replaces the picture in one ``ipywidgets.Image``; the figure is never
 rebuilt.  The picture travels to the page in one widget message as a
 ``data:`` URL of the PNG (no output area re-rendered, nothing sent back):
 the browser decodes it in the page, where a blob URL (ipywidgets' way for
-PNG bytes) is fetched through the browser's network process first, about
-7 ms more per move on a 2-core machine.  The PNG is written by a small
+PNG bytes) is fetched through the browser's network process first, 2-4 ms
+more per move on a 2-core machine.  The PNG is written by a small
 lossless encoder that is several times faster than Pillow's on these
 flat-coloured plots (see ``benchmarks/live.py`` for the end-to-end timing).
 
