@@ -139,8 +139,7 @@ def test_kept_backgrounds_are_the_figure_as_drawn_now(name):
     scratch now, pixel for pixel (the static artists depend on the sliders only through
     the axis ranges, and the Axes' pictures do not overlap)."""
     slider_figure = BUILDERS[name]()
-    if not slider_figure.animated:
-        pytest.skip("redraws the whole figure on every move: no background kept")
+    assert slider_figure.animated, "every slider figure of the book blits its moving artists"
     rng = np.random.default_rng(sorted(BUILDERS).index(name))
     start = slider_figure.values
     extremes = list(slider_figure.extreme_settings())
