@@ -54,3 +54,20 @@ def test_the_coefficient_figure_marks_both_b0_choices():
     assert f"A = {at_8.A / 1e3:.1f} kN/m" in slider_figure.readout.value
     slider_figure.set(b0_kmh=12.0)
     assert "b0 = 12.0 km/h" in slider_figure.readout.value
+
+
+def test_no_filter_class_is_read_again_after_the_pulse_figure_is_built(monkeypatch):
+    """The page asks for histories as history(), history(60) and history(cfc=...): one
+    cache entry a class all the same, so after the pulse figure is built (which filters
+    every class) no slider move waits for the channels to be read."""
+    figure = page.pulse_figure()
+    page.history(), page.history(cm.CFC_CLASSES[0]), page.history(cfc=cm.CFC_CLASSES[-1])
+    assert page._history.cache_info().currsize == len(cm.CFC_CLASSES)
+
+    def read_again(*args, **kwargs):
+        raise AssertionError("a history was computed again")
+
+    monkeypatch.setattr(page, "barrier_test_history", read_again)
+    for filter_class in (4.0, 2.0, 3.0, 1.0):
+        figure.set(filter_class=filter_class)
+        assert f"CFC {cm.CFC_CLASSES[int(filter_class) - 1]}" in figure.readout.value

@@ -41,9 +41,13 @@ def shipped_test():
     return read_nhtsa_test(shipped_test_path())
 
 
-@lru_cache(maxsize=len(CFC_CLASSES))
 def history(cfc=DEFAULT_CFC):
     """The barrier history of the shipped test at a channel frequency class (computed once)."""
+    return _history(cfc)
+
+
+@lru_cache(maxsize=len(CFC_CLASSES))  # one entry a class, however the class is passed
+def _history(cfc):
     return barrier_test_history(shipped_test(), cfc=cfc)
 
 
