@@ -13,6 +13,8 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
+from _drawing import drawn_whole
+
 from crashmodel import book
 from crashmodel.book import figure1, figure2, figure4, sliders
 from crashmodel.book.sliders import SliderFigure
@@ -123,14 +125,6 @@ def test_profile_editor_needs_two_points():
         profile_editor([100.0])
 
 
-def _drawn_whole(slider_figure) -> bytes:
-    """The figure drawn from scratch, the moving artists over the rest, as PNG."""
-    canvas = slider_figure.figure.canvas
-    canvas.draw()
-    for artist in slider_figure.animated:
-        artist.axes.draw_artist(artist)
-    return sliders.encode_png(np.asarray(canvas.buffer_rgba()))
-
 
 @pytest.mark.parametrize("name", sorted(BUILDERS))
 def test_kept_backgrounds_are_the_figure_as_drawn_now(name):
@@ -153,7 +147,7 @@ def test_kept_backgrounds_are_the_figure_as_drawn_now(name):
         kept = len(slider_figure._backgrounds)
         shown = slider_figure.render_png()
         reused += len(slider_figure._backgrounds) == kept
-        assert shown == _drawn_whole(slider_figure), values
+        assert shown == drawn_whole(slider_figure), values
     assert reused >= 3  # the path went back to ranges it had shown
     if len(slider_figure.figure.axes) > 1:  # the book's figures of several Axes compose
         assert slider_figure._composable and slider_figure._pieces

@@ -9,6 +9,8 @@ import pytest
 from matplotlib.figure import Figure
 from PIL import Image
 
+from _drawing import drawn_whole
+
 from crashmodel.book import SLIDER_FIGURES, sliders
 from crashmodel.book.sliders import Slider, SliderFigure
 
@@ -187,13 +189,6 @@ def _two_axes_figure(layout):
     return SliderFigure(figure, specs, update, animated=[line])
 
 
-def _drawn_whole(figure: SliderFigure) -> bytes:
-    canvas = figure.figure.canvas
-    canvas.draw()
-    for artist in figure.animated:
-        artist.axes.draw_artist(artist)
-    return sliders.encode_png(np.asarray(canvas.buffer_rgba()))
-
 
 @pytest.mark.parametrize("layout,composes", [("stacked", True), ("blank", True),
                                              ("twin", False), ("titled", False)])
@@ -202,7 +197,7 @@ def test_axes_are_drawn_one_at_a_time_only_where_they_do_not_overlap(layout, com
     tops = [*range(1, 2 * sliders.BACKGROUNDS_KEPT + 5), 3, 1]
     for top in tops:
         figure.set(top=float(top))
-        assert figure.render_png() == _drawn_whole(figure), (layout, top)
+        assert figure.render_png() == drawn_whole(figure), (layout, top)
     assert figure._composable is composes
     if composes:  # the upper Axes drawn once, the lower once a range, the oldest let go
         drawn = [index for index, _ in figure._pieces]

@@ -93,6 +93,13 @@ def png_data_url(png: bytes) -> bytes:
     return b"data:image/png;base64," + base64.b64encode(png)
 
 
+def _keep(kept: OrderedDict, key, value, most: int) -> None:
+    """Keep ``value`` under ``key`` as the newest entry, letting go of the oldest past ``most``."""
+    kept[key] = value
+    if len(kept) > most:
+        kept.popitem(last=False)  # the one shown longest ago
+
+
 def _pixel_box(extent) -> tuple:
     """A display-space Bbox as whole pixels (left, bottom, right, top), outward."""
     return (math.floor(extent.x0), math.floor(extent.y0), math.ceil(extent.x1),
@@ -226,9 +233,8 @@ class SliderFigure:
         else:
             if not self._compose(key):
                 canvas.draw()  # everything but the animated artists
-            self._backgrounds[key] = canvas.copy_from_bbox(self.figure.bbox)
-            if len(self._backgrounds) > BACKGROUNDS_KEPT:
-                self._backgrounds.popitem(last=False)  # the one shown longest ago
+            _keep(self._backgrounds, key, canvas.copy_from_bbox(self.figure.bbox),
+                  BACKGROUNDS_KEPT)
         canvas.restore_region(self._backgrounds[key])
         for artist in self.animated:
             artist.axes.draw_artist(artist)
@@ -270,10 +276,8 @@ class SliderFigure:
                 canvas.restore_region(self._blank)
                 ax.apply_aspect()
                 ax.draw(renderer)  # its static artists: Axes.draw leaves out the animated
-                piece = self._piece_drawn(canvas)
-                self._pieces[(index, ranges)] = piece
-                if len(self._pieces) > BACKGROUNDS_KEPT * len(figure.axes):
-                    self._pieces.popitem(last=False)
+                _keep(self._pieces, (index, ranges), self._piece_drawn(canvas),
+                      BACKGROUNDS_KEPT * len(figure.axes))
             else:
                 self._pieces.move_to_end((index, ranges))
             piece = self._pieces[(index, ranges)]
