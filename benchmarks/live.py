@@ -168,7 +168,8 @@ def jupyter_server(notebooks: list[str], root: Path = ROOT):
         # JupyterLab's own settings, as a reader has them: its default windowing mode
         # ("contentVisibility") keeps every cell in the page, so the slider cell can be found
         # and scrolled to, and lets the browser skip laying out and painting the cells off
-        # screen (the "none" mode used before made every frame of a move 2-3 times dearer)
+        # screen (against the "none" mode used before: within the run-to-run noise on
+        # figure2 and figure4, 57 vs 54 and 46 vs 53 ms median)
         windowing = os.environ.get("CRASHMODEL_LIVE_WINDOWING")
         if windowing:  # for comparison: another mode, e.g. "none"
             settings = work / ".settings" / "@jupyterlab" / "notebook-extension"
