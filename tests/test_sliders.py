@@ -203,3 +203,95 @@ def test_axes_are_drawn_one_at_a_time_only_where_they_do_not_overlap(layout, com
         drawn = [index for index, _ in figure._pieces]
         assert drawn.count(0) == 1 and len(drawn) == 2 * sliders.BACKGROUNDS_KEPT
         assert len(figure._backgrounds) == sliders.BACKGROUNDS_KEPT
+
+
+# -- the renderer that keeps glyphs ----------------------------------------------------------
+
+def _text_pixels(renderer_class, draws, size=(160, 90), dpi=100):
+    """Draw texts with a fresh renderer: draws = [(x, y, string, angle, colour, size_pt)]."""
+    from matplotlib.font_manager import FontProperties
+
+    renderer = renderer_class(*size, dpi)
+    renderer.clear()
+    for x, y, text, angle, colour, points in draws:
+        gc = renderer.new_gc()
+        gc.set_foreground(colour)
+        renderer.draw_text(gc, x, y, text, FontProperties(size=points), angle,
+                           ismath=text.startswith("$"))
+        gc.restore()
+    return np.asarray(renderer.buffer_rgba()).copy(), renderer
+
+
+def test_glyphs_are_kept_with_this_matplotlib():
+    """The pinned matplotlib (3.11+) lays out text in Python: the renderer keeps glyphs."""
+    import matplotlib
+
+    major, minor = (int(part) for part in matplotlib.__version__.split(".")[:2])
+    assert sliders.GlyphKeepingRenderer.KEEPS == ((major, minor) >= (3, 11))
+    assert sliders.GlyphKeepingRenderer.KEEPS
+
+
+TEXTS = [("δm", 0.0, 12.0), ("(δm, Kδm)", 0.0, 11.0), ("37.3 km/h", 90.0, 12.0),
+         ("e = 0.37", 30.0, 8.0)]
+
+
+@pytest.mark.parametrize("text, angle, points", TEXTS)
+def test_kept_glyphs_draw_what_a_fresh_draw_at_the_whole_pixel_draws(text, angle, points):
+    """A text drawn again from its kept glyphs, elsewhere and in another colour, is pixel
+    for pixel the text drawn afresh there by matplotlib's own Agg renderer at the nearest
+    whole pixel."""
+    first, second = (31.7, 52.2), (58.4, 40.6)  # fractions of a pixel on purpose
+    kept, renderer = _text_pixels(sliders.GlyphKeepingRenderer, [
+        (*first, text, angle, "black", points), (*second, text, angle, "#c0392b", points)])
+    assert len(renderer._texts) == 1  # the second draw came from the glyphs kept
+    fresh, _ = _text_pixels(sliders.RendererAgg, [
+        (round(first[0]), round(first[1]), text, angle, "black", points),
+        (round(second[0]), round(second[1]), text, angle, "#c0392b", points)])
+    assert kept.any() and np.array_equal(kept, fresh)
+
+
+def test_kept_glyphs_are_those_of_the_string_font_and_angle():
+    draws = [(40, 40, "C1", 0.0, "black", 12.0), (40, 40, "C2", 0.0, "black", 12.0),
+             (40, 40, "C1", 90.0, "black", 12.0), (40, 40, "C1", 0.0, "black", 11.0)]
+    kept, renderer = _text_pixels(sliders.GlyphKeepingRenderer, draws)
+    fresh, _ = _text_pixels(sliders.RendererAgg, draws)
+    assert len(renderer._texts) == 4 and np.array_equal(kept, fresh)
+
+
+def test_mathtext_is_drawn_as_agg_draws_it():
+    draws = [(20.3, 50.6, r"$\delta_r^2$", 0.0, "black", 12.0)]
+    kept, renderer = _text_pixels(sliders.GlyphKeepingRenderer, draws)
+    fresh, _ = _text_pixels(sliders.RendererAgg, draws)
+    assert kept.any() and np.array_equal(kept, fresh) and not renderer._texts
+
+
+def test_without_kept_glyphs_text_is_drawn_where_matplotlib_puts_it(monkeypatch):
+    monkeypatch.setattr(sliders.GlyphKeepingRenderer, "KEEPS", False)
+    draws = [(31.7, 52.2, "δm", 0.0, "black", 12.0)]
+    kept, renderer = _text_pixels(sliders.GlyphKeepingRenderer, draws)
+    fresh, _ = _text_pixels(sliders.RendererAgg, draws)
+    assert kept.any() and np.array_equal(kept, fresh) and not renderer._texts
+
+
+def test_glyphs_kept_are_those_of_the_last_texts(monkeypatch):
+    monkeypatch.setattr(sliders, "TEXTS_KEPT", 3)
+    draws = [(40, 40, f"{k}", 0.0, "black", 12.0) for k in range(6)]
+    _, renderer = _text_pixels(sliders.GlyphKeepingRenderer, draws)
+    assert [key[0] for key in renderer._texts] == ["3", "4", "5"]
+
+
+def test_the_static_picture_is_drawn_as_matplotlib_draws_it():
+    """Printed at another dpi (the book's "retina" picture), a slider figure's canvas
+    uses matplotlib's own renderer; at its own dpi, the glyph-keeping one."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    live = SLIDER_FIGURES["figure2"]()
+    plain = SLIDER_FIGURES["figure2"]()
+    FigureCanvasAgg(plain.figure)
+    pictures = []
+    for slider_figure in (live, plain):
+        out = io.BytesIO()
+        slider_figure.figure.savefig(out, format="png", dpi=2 * slider_figure.figure.dpi)
+        pictures.append(_pixels(out.getvalue()))
+    assert np.array_equal(*pictures)
+    assert isinstance(live.figure.canvas.get_renderer(), sliders.GlyphKeepingRenderer)

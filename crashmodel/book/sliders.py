@@ -12,6 +12,9 @@ PNG bytes) is fetched through the browser's network process first, 2-4 ms
 more per move on a 2-core machine.  The PNG is written by a small
 lossless encoder that is several times faster than Pillow's on these
 flat-coloured plots (see ``benchmarks/live.py`` for the end-to-end timing).
+The figure's own Agg canvas keeps the glyphs of every text it has drawn
+(:class:`GlyphKeepingRenderer`), which halves a full draw and most of a
+blitted move.
 
 Needs matplotlib, ipywidgets and isal (``pip install "crashmodel[book]"``).
 """
@@ -31,16 +34,21 @@ import ipywidgets as widgets
 import numpy as np
 from IPython import get_ipython
 from isal import isal_zlib
-from matplotlib.backends.backend_agg import FigureCanvasAgg
+import matplotlib
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
+from matplotlib.ft2font import FT2Font
 from matplotlib.figure import Figure
 from matplotlib.transforms import Bbox
 
-__all__ = ["Slider", "SliderFigure", "encode_png", "png_data_url"]
+__all__ = ["Slider", "SliderFigure", "GlyphKeepingRenderer", "encode_png", "png_data_url"]
 
 MAX_WIDTH_PX = 660  # widest live figure in a notebook or on a book page [px]
 # cached backgrounds of a blitted figure, one per set of axis ranges (at most 2.2 MB each
 # for the book's largest figure; the ranges are round numbers, so a few cover a session)
 BACKGROUNDS_KEPT = 12
+# texts whose glyphs a slider figure's renderer keeps (a few hundred bytes each): the
+# tick labels, legend and annotations of a figure at a dozen axis ranges
+TEXTS_KEPT = 1024
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
@@ -111,6 +119,87 @@ def _overlap(a: tuple, b: tuple) -> bool:
     return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
 
+class _GlyphRecorder:
+    """Stands in for an Agg renderer's C++ core while a text is drawn: passes every call on
+    and keeps a copy of each glyph image drawn, with where it went."""
+
+    def __init__(self, core):
+        self.core, self.glyphs = core, []
+
+    def draw_text_image(self, image, x, y, angle, gc):
+        self.glyphs.append((np.array(image, dtype=np.uint8), x, y, angle))
+        self.core.draw_text_image(image, x, y, angle, gc)
+
+    def __getattr__(self, name):
+        return getattr(self.core, name)
+
+
+class GlyphKeepingRenderer(RendererAgg):
+    """An Agg renderer that draws plain text on whole pixels and keeps its glyph images.
+
+    Matplotlib lays out and rasterises a text's glyphs each time it is drawn,
+    0.3-1 ms a text, half of a full draw of a book figure.  This renderer
+    places a text's anchor on the nearest whole pixel (within half a pixel of
+    where matplotlib puts it; matplotlib before 3.11 rounded the same way), so
+    that its glyph images do not depend on where it is: the first draw of a
+    string in a font, size and angle keeps them, and later draws of it lay
+    the same images down at the new place, in its colour of the moment.  The
+    pixels are exactly those of drawing it afresh at that whole-pixel place.
+    Mathtext and TeX are drawn as Agg draws them.  Only where matplotlib lays
+    out text itself (3.11 and later, ``FT2Font._layout``); with an older
+    matplotlib every text is drawn as Agg draws it.
+    """
+
+    KEEPS = hasattr(FT2Font, "_layout")  # glyph placement whole-pixel exact (3.11+)
+
+    def __init__(self, width, height, dpi):
+        super().__init__(width, height, dpi)
+        self._texts = OrderedDict()  # (string, font, angle, ...) -> [(glyph, dx, dy, angle)]
+
+    def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        # docstring inherited
+        if ismath or not self.KEEPS:
+            return super().draw_text(gc, x, y, s, prop, angle, ismath, mtext)
+        x0, y0 = round(x), round(y)
+        key = (s, prop.copy(), angle, gc.get_antialiased(), matplotlib.rcParams["text.hinting"],
+               matplotlib.rcParams["text.hinting_factor"],
+               None if mtext is None else (tuple(mtext.get_fontfeatures() or ()),
+                                           mtext.get_language()))
+        glyphs = self._texts.get(key)
+        if glyphs is None:
+            core = self._renderer
+            self._renderer = recorder = _GlyphRecorder(core)
+            try:
+                super().draw_text(gc, x0, y0, s, prop, angle, ismath, mtext)
+            finally:
+                self._renderer = core
+            _keep(self._texts, key, [(image, gx - x0, gy - y0, a)
+                                     for image, gx, gy, a in recorder.glyphs], TEXTS_KEPT)
+            return
+        self._texts.move_to_end(key)
+        for image, dx, dy, a in glyphs:
+            self._renderer.draw_text_image(image, x0 + dx, y0 + dy, a, gc)
+
+
+class _SliderCanvas(FigureCanvasAgg):
+    """The Agg canvas of a slider figure: at the figure's own dpi its renderer is a
+    :class:`GlyphKeepingRenderer`; printed at another dpi (the static page's "retina"
+    picture) it draws as matplotlib does."""
+
+    def __init__(self, figure):
+        super().__init__(figure)
+        self._own_dpi = figure.dpi
+
+    def get_renderer(self):
+        width, height = self.get_width_height(physical=True)
+        key = width, height, self.figure.dpi
+        if self._lastKey != key:
+            kind = GlyphKeepingRenderer if self.figure.dpi == self._own_dpi else RendererAgg
+            self.renderer = kind(width, height, self.figure.dpi)
+            self._lastKey = key
+        return self.renderer
+
+
 @dataclass(frozen=True)
 class Slider:
     """What a slider controls: its label (with unit), range, step and start value."""
@@ -165,7 +254,7 @@ class SliderFigure:
     """
 
     def __init__(self, figure: Figure, sliders: dict, update: Callable[..., str], animated=()):
-        FigureCanvasAgg(figure)  # an Agg canvas of its own: blitting needs one
+        _SliderCanvas(figure)  # an Agg canvas of its own: blitting needs one
         self.figure = figure
         self.animated = list(animated)
         for artist in self.animated:
