@@ -78,10 +78,16 @@ def _check_pdof(pdof):
 
 def _profile_integrals(crush):
     """``int C dx / h`` and ``int C**2 dx / h`` of a checked straight-line profile, h the step."""
-    first, last = crush[..., :-1], crush[..., 1:]
-    linear = 0.5 * (first + last).sum(axis=-1)
-    quadratic = (first * first + first * last + last * last).sum(axis=-1) / 3.0
-    return linear, quadratic
+    # as weighted sums over the points (matrix products: several times faster than sums
+    # along a short last axis of many profiles): the trapezoid rule's weights 1/2, 1, ...,
+    # 1, 1/2, and sum(C_i**2 + C_i C_i+1 + C_i+1**2) = sum(w_i C_i**2) + sum(C_i C_i+1)
+    # with w = 1, 2, ..., 2, 1
+    ends = np.ones(crush.shape[-1])
+    ends[[0, -1]] = 0.5
+    linear = crush @ ends
+    squares = (crush * crush) @ (2.0 * ends)
+    neighbours = (crush[..., :-1] * crush[..., 1:]) @ np.ones(crush.shape[-1] - 1)
+    return linear, (squares + neighbours) / 3.0
 
 
 def profile_averages(crush):

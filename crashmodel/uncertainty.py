@@ -157,7 +157,9 @@ class TruncatedNormal:
             draws = self._frozen.rvs(size=size, random_state=rng)
         else:
             z = special.ndtri(self._cdf_low + rng.random(size) * self._cdf_width)
-            draws = self.mean + self.std * np.where(self._flip, -z, z)
+            if np.any(self._flip):  # some intervals lie above the mean: mirror them back
+                z = np.where(self._flip, -z, z)
+            draws = self.mean + self.std * z
         return np.clip(draws, self.low, self.high)  # guard the last ulp of the inverse CDF
 
     def __repr__(self) -> str:

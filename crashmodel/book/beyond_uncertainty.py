@@ -75,7 +75,7 @@ def uncertainty_histogram(std_A_percent=10.0, std_B_percent=10.0, std_crush_mm=2
         histogram.set_data(share)  # one artist each: fast to redraw
         outline.set_data(share)
         style.follow_limit(ax, "y", share.max(), 1.3)  # headroom for the legend
-        p5, p50, p95 = (ms_to_kmh(result.percentile(q)) for q in (5.0, 50.0, 95.0))
+        p5, p50, p95 = (float(value) for value in ms_to_kmh(result.percentile([5.0, 50.0, 95.0])))
         for key, value in (("p5", p5), ("median", p50), ("p95", p95)):
             lines[key].set_xdata([value, value])
         outside = result.n - int(counts.sum())
