@@ -14,6 +14,17 @@ callbacks have run, which lands one frame after the paint.  A move is over
 when no new image has been painted for ``QUIET_MS``; its time is from its last
 input event to the last image painted.
 
+Chromium runs headless with nothing attached to it while a notebook is timed:
+Playwright opens the notebook, runs it and finds the sliders, then lets go of
+the page, and the moves, checks and readings go through a bare DevTools
+connection of this module's own (:class:`DevToolsPage`: key and mouse input
+and script evaluation only).  Attached, Playwright takes every WebSocket
+frame the page receives (the pictures, 40-130 kB each) through the DevTools
+protocol, which the browser serialises and the driver parses on the same two
+cores as the page: 4-8 ms of each move that no reader's browser spends.  The
+offline guard is Chromium's host resolver (every host but 127.0.0.1 fails),
+not request interception.
+
 Each move also splits its time at the page's WebSocket: input → first message
 sent to the kernel, → the largest message back (the new picture), → the image
 in the page, → decoded, → painted.  After every drag the final picture is
@@ -27,7 +38,9 @@ from __future__ import annotations
 
 import base64
 import io
+import json
 import os
+import re
 import secrets
 import shutil
 import signal
@@ -150,6 +163,120 @@ window.__benchSettled = (since, quiet, timeout) => new Promise(resolve => {
 """
 
 
+KEY_CODES = {"ArrowRight": 39, "ArrowLeft": 37}
+
+
+@contextmanager
+def chromium():
+    """Debian's Chromium, headless, offline but for 127.0.0.1, with a DevTools port;
+    yields the browser's DevTools WebSocket URL."""
+    profile = Path(tempfile.mkdtemp(prefix="crashmodel-chromium-"))
+    log = open(profile / "stderr.log", "w+")  # a file, not a pipe: nothing blocks on it
+    process = subprocess.Popen(
+        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--remote-debugging-port=0",
+         f"--user-data-dir={profile}", "--window-size=1280,1000", "--no-first-run",
+         "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1", "about:blank"],
+        stdout=subprocess.DEVNULL, stderr=log, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60
+        while True:
+            found = re.search(r"DevTools listening on (ws://\S+)",
+                              (profile / "stderr.log").read_text())
+            if found:
+                break
+            if process.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError("Chromium did not start: "
+                                   + (profile / "stderr.log").read_text()[-2000:])
+            time.sleep(0.1)
+        yield found.group(1)
+    finally:
+        os.killpg(process.pid, signal.SIGTERM)
+        try:
+            process.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+        log.close()
+        shutil.rmtree(profile, ignore_errors=True)
+
+
+class DevToolsPage:
+    """One page of a running Chromium, driven through a bare DevTools connection: script
+    evaluation, key presses and mouse moves, no protocol domain enabled (so the browser
+    sends nothing unasked, the page's WebSocket frames included)."""
+
+    def __init__(self, browser_url: str, target: str):
+        import websocket  # websocket-client, pinned in requirements.txt
+
+        self._browser_url = browser_url
+        host = browser_url.split("/devtools/")[0]
+        self._socket = websocket.create_connection(f"{host}/devtools/page/{target}",
+                                                   suppress_origin=True)
+        self._target, self._id, self._buttons = target, 0, 0
+        self._mouse = (0.0, 0.0)
+
+    def send(self, method: str, **params):
+        self._id += 1
+        self._socket.send(json.dumps({"id": self._id, "method": method, "params": params}))
+        while True:
+            reply = json.loads(self._socket.recv())
+            if reply.get("id") == self._id:
+                if "error" in reply:
+                    raise RuntimeError(f"{method}: {reply['error']}")
+                return reply["result"]
+
+    def evaluate(self, expression: str):
+        """The value of a script expression (a promise is awaited)."""
+        result = self.send("Runtime.evaluate", expression=expression, awaitPromise=True,
+                           returnByValue=True)
+        if "exceptionDetails" in result:
+            raise RuntimeError(f"{expression[:80]}: {result['exceptionDetails']}")
+        return result["result"].get("value")
+
+    def call(self, function: str, *args):
+        """The value of a script function called with JSON arguments."""
+        return self.evaluate(f"({function})(...{json.dumps(list(args))})")
+
+    def press(self, key: str) -> None:
+        code = KEY_CODES[key]
+        for kind in ("rawKeyDown", "keyUp"):
+            self.send("Input.dispatchKeyEvent", type=kind, key=key, code=key,
+                      windowsVirtualKeyCode=code)
+
+    def mouse_move(self, x: float, y: float, steps: int = 1) -> None:
+        """Move the mouse to (x, y) [CSS px] in ``steps`` even steps, as Playwright does."""
+        x0, y0 = self._mouse
+        for i in range(1, steps + 1):
+            self.send("Input.dispatchMouseEvent", type="mouseMoved",
+                      x=x0 + (x - x0) * i / steps, y=y0 + (y - y0) * i / steps,
+                      button="left" if self._buttons else "none", buttons=self._buttons)
+        self._mouse = (x, y)
+
+    def mouse_button(self, down: bool) -> None:
+        self._buttons = 1 if down else 0
+        self.send("Input.dispatchMouseEvent", type="mousePressed" if down else "mouseReleased",
+                  x=self._mouse[0], y=self._mouse[1], button="left", buttons=self._buttons,
+                  clickCount=1)
+
+    def screenshot(self, path: Path) -> None:
+        data = self.send("Page.captureScreenshot", format="png")["data"]
+        Path(path).write_bytes(base64.b64decode(data))
+
+    def close(self) -> None:
+        """Close the page, then the connection."""
+        import websocket
+
+        self._socket.close()
+        browser = websocket.create_connection(self._browser_url, suppress_origin=True)
+        try:
+            browser.send(json.dumps({"id": 1, "method": "Target.closeTarget",
+                                     "params": {"targetId": self._target}}))
+            while json.loads(browser.recv()).get("id") != 1:
+                pass
+        finally:
+            browser.close()
+
+
 def free_port() -> int:
     with socket.socket() as sock:
         sock.bind(("127.0.0.1", 0))
@@ -254,9 +381,8 @@ def same_picture(a: bytes, b: bytes) -> bool:
     return (np.abs(pa - pb).sum(axis=2) > 30).mean() <= 1e-3
 
 
-def _settle(page, since: float) -> dict:
-    return page.evaluate("([s, q, t]) => window.__benchSettled(s, q, t)",
-                         [since, QUIET_MS, TIMEOUT_MS])
+def _settle(page: DevToolsPage, since: float) -> dict:
+    return page.call("(s, q, t) => window.__benchSettled(s, q, t)", since, QUIET_MS, TIMEOUT_MS)
 
 
 def _move_record(kind: str, input_t: float, settled: dict) -> Move | None:
@@ -283,14 +409,14 @@ def _now(page) -> float:
     return page.evaluate("performance.now()")
 
 
-def _last_input(page, types) -> float:
-    return page.evaluate("types => { const i = window.__bench.inputs.filter(e => "
-                         "types.includes(e.type)); return i[i.length - 1].t; }", list(types))
+def _last_input(page: DevToolsPage, types) -> float:
+    return page.call("types => { const i = window.__bench.inputs.filter(e => "
+                     "types.includes(e.type)); return i[i.length - 1].t; }", list(types))
 
 
-def _kernel_values(page, variable: str) -> dict:
+def _kernel_values(page: DevToolsPage, variable: str) -> dict:
     """The values the kernel's SliderFigure ``variable`` holds."""
-    return page.evaluate("""async variable => {
+    return page.call("""async variable => {
         const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
         const future = kernel.requestExecute(
             {code: `import json; print(json.dumps(${variable}.values))`, store_history: false});
@@ -301,16 +427,67 @@ def _kernel_values(page, variable: str) -> dict:
     }""", variable)
 
 
-def _final_png(page, box) -> bytes:
-    data = box.locator("img").last.evaluate(
-        """async img => { const r = await fetch(img.src); const b = new Uint8Array(await r.arrayBuffer());
+def _final_png(page: DevToolsPage) -> bytes:
+    data = page.evaluate(
+        """(async () => { const all = window.__box.querySelectorAll('img');
+           const r = await fetch(all[all.length - 1].src); const b = new Uint8Array(await r.arrayBuffer());
            let s = ''; for (let i = 0; i < b.length; i += 8192) s += String.fromCharCode(...b.subarray(i, i + 8192));
-           return btoa(s); }""")
+           return btoa(s); })()""")
     return base64.b64decode(data)
 
 
-def run_notebook(browser, base: str, token: str, row: str, keys: int, drags: int,
-                 bursts: int, rng: np.random.Generator) -> NotebookResult:
+def _in_box(page: DevToolsPage, selector: str, index: int, action: str):
+    """``action`` ("focus" or "box") on element ``index`` of ``selector`` in the slider box."""
+    return page.call("""(selector, index, action) => {
+        const element = window.__box.querySelectorAll(selector)[index];
+        if (action === 'focus') return element.focus();
+        const r = element.getBoundingClientRect();
+        return {x: r.x, y: r.y, width: r.width, height: r.height}; }""", selector, index, action)
+
+
+def _open_notebook(playwright, browser_url: str, base: str, token: str, notebook: str,
+                   index: int) -> str:
+    """Open and run a notebook in a new page with Playwright, warm its slider box ``index``
+    up and mark it ``window.__box``; let go of the page and return its DevTools target id."""
+    browser = playwright.chromium.connect_over_cdp(browser_url)
+    try:
+        context = browser.contexts[0]  # the browser's own: left open when Playwright goes
+        context.add_init_script(INIT_SCRIPT)
+        page = context.new_page()
+        page.goto(f"{base}/lab/tree/{notebook}.ipynb?reset&token={token}")
+        idle = ("window.jupyterapp.shell.currentWidget.sessionContext"
+                ".session.kernel.status === 'idle'")
+        page.wait_for_function("window.jupyterapp && window.jupyterapp.shell.currentWidget"
+                               " && window.jupyterapp.shell.currentWidget.sessionContext"
+                               " && window.jupyterapp.shell.currentWidget.sessionContext.session"
+                               " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel"
+                               f" && {idle}", timeout=120_000)
+        page.evaluate("window.jupyterapp.commands.execute('notebook:run-all-cells')")
+        panel = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden)")
+        box = panel.locator(".widget-vbox", has=page.locator(".widget-slider")).nth(index)
+        box.wait_for(timeout=60_000)
+        page.wait_for_function(idle, timeout=120_000)
+        box.scroll_into_view_if_needed()
+        # not timed: the live figure joins the panel with the first move's picture, so one
+        # step up and back first (the static figure above it is the notebook's own output)
+        warm = box.locator(".noUi-handle").first
+        for key in ("ArrowRight", "ArrowLeft"):
+            warm.focus()
+            page.keyboard.press(key)
+            box.locator("img").first.wait_for(timeout=60_000)
+            page.wait_for_timeout(QUIET_MS)
+            page.wait_for_function(idle, timeout=120_000)
+        box.evaluate("root => { window.__box = root; window.__benchWatch(root); }")
+        session = context.new_cdp_session(page)
+        target = session.send("Target.getTargetInfo")["targetInfo"]["targetId"]
+        session.detach()
+        return target
+    finally:
+        browser.close()  # Playwright lets go of the browser; the page stays open
+
+
+def run_notebook(playwright, browser_url: str, base: str, token: str, row: str, keys: int,
+                 drags: int, bursts: int, rng: np.random.Generator) -> NotebookResult:
     notebook, _, variable, index = NOTEBOOKS[row]
     # the same figure in this process, taken through the same moves: some figures' axes
     # follow their data with hysteresis, so the expected picture depends on the path
@@ -320,7 +497,8 @@ def run_notebook(browser, base: str, token: str, row: str, keys: int, drags: int
 
     def check(label):
         values = _kernel_values(page, variable)
-        readouts = box.locator(".widget-readout").all_inner_texts()
+        readouts = page.evaluate(
+            "[...window.__box.querySelectorAll('.widget-readout')].map(e => e.innerText)")
         expected_readouts = [format(values[n], mirror.specs[n].readout_format) for n in names]
         if readouts != expected_readouts:
             result.final_state_ok = False
@@ -328,10 +506,10 @@ def run_notebook(browser, base: str, token: str, row: str, keys: int, drags: int
                                    f"{expected_readouts}")
         mirror.set(**values)
         expected = mirror.render_png()
-        shown = _final_png(page, box)
+        shown = _final_png(page)
         if not same_picture(shown, expected):
-            page.wait_for_timeout(3000)  # late rather than dropped?
-            shown = _final_png(page, box)
+            time.sleep(3)  # late rather than dropped?
+            shown = _final_png(page)
             if same_picture(shown, expected):
                 result.failures.append(f"{label}: the last picture came > {QUIET_MS} ms after "
                                        f"the one before it (the move's time is too short)")
@@ -351,71 +529,40 @@ def run_notebook(browser, base: str, token: str, row: str, keys: int, drags: int
             result.moves.append(move)
         check(f"{kind} {i}")
 
-    context = browser.new_context(viewport={"width": 1280, "height": 1000})
-    context.route("**/*", lambda route: route.continue_()
-                  if route.request.url.startswith(base) or route.request.url.startswith(
-                      base.replace("http", "ws")) else route.abort())
-    context.add_init_script(INIT_SCRIPT)
-    page = context.new_page()
+    target = _open_notebook(playwright, browser_url, base, token, notebook, index)
+    page = DevToolsPage(browser_url, target)  # nothing else is attached from here on
     try:
-        page.goto(f"{base}/lab/tree/{notebook}.ipynb?reset&token={token}")
-        page.wait_for_function("window.jupyterapp && window.jupyterapp.shell.currentWidget"
-                               " && window.jupyterapp.shell.currentWidget.sessionContext"
-                               " && window.jupyterapp.shell.currentWidget.sessionContext.session"
-                               " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel"
-                               " && window.jupyterapp.shell.currentWidget.sessionContext"
-                               ".session.kernel.status === 'idle'", timeout=120_000)
-        page.evaluate("window.jupyterapp.commands.execute('notebook:run-all-cells')")
-        panel = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden)")
-        box = panel.locator(".widget-vbox", has=page.locator(".widget-slider")).nth(index)
-        box.wait_for(timeout=60_000)
-        idle = ("window.jupyterapp.shell.currentWidget.sessionContext"
-                ".session.kernel.status === 'idle'")
-        page.wait_for_function(idle, timeout=120_000)
-        box.scroll_into_view_if_needed()
-        # not timed: the live figure joins the panel with the first move's picture, so one
-        # step up and back first (the static figure above it is the notebook's own output)
-        warm = box.locator(".noUi-handle").first
-        for key in ("ArrowRight", "ArrowLeft"):
-            warm.focus()
-            page.keyboard.press(key)
-            box.locator("img").first.wait_for(timeout=60_000)
-            page.wait_for_timeout(QUIET_MS)
-            page.wait_for_function(idle, timeout=120_000)
         check("warm-up")
-        box.evaluate("root => window.__benchWatch(root)")
-        page.wait_for_timeout(500)
-        img = box.locator("img").last
-        result.image_size = tuple(img.evaluate("i => [i.naturalWidth, i.naturalHeight, "
-                                               "i.clientWidth, i.clientHeight]"))
-        sliders = box.locator(".widget-slider")
-        handles = box.locator(".noUi-handle")
+        time.sleep(0.5)
+        result.image_size = tuple(page.evaluate(
+            "(() => { const all = window.__box.querySelectorAll('img'); const i = "
+            "all[all.length - 1]; return [i.naturalWidth, i.naturalHeight, i.clientWidth, "
+            "i.clientHeight]; })()"))
         result.load_average = os.getloadavg()
-        count = sliders.count()
+        count = page.evaluate("window.__box.querySelectorAll('.widget-slider').length")
         # keyboard: each slider in turn, one arrow-key step, then back
         for i in range(keys):
             name = names[i // 2 % count]
             spec = mirror.specs[name]
             at_top = mirror.values[name] + spec.step > spec.maximum
-            handles.nth(i // 2 % count).focus()
+            _in_box(page, ".noUi-handle", i // 2 % count, "focus")
             since = _now(page)
-            page.keyboard.press("ArrowRight" if (i % 2 == 0) != at_top else "ArrowLeft")
+            page.press("ArrowRight" if (i % 2 == 0) != at_top else "ArrowLeft")
             timed("key", i, _last_input(page, ["keydown"]), since)
         # mouse: fast drags (10 mouse moves) to a random place on the track
         for i in range(drags):
-            track = sliders.nth(i % count).locator(".noUi-target")
-            handle = handles.nth(i % count)
-            box_track, box_handle = track.bounding_box(), handle.bounding_box()
+            box_track = _in_box(page, ".noUi-target", i % count, "box")
+            box_handle = _in_box(page, ".noUi-handle", i % count, "box")
             x0 = box_handle["x"] + box_handle["width"] / 2
             y = box_handle["y"] + box_handle["height"] / 2
             x1 = box_track["x"] + box_track["width"] * rng.uniform(0.1, 0.9)
             if abs(x1 - x0) < 20:
                 x1 = x0 + (40 if x0 < box_track["x"] + box_track["width"] / 2 else -40)
             since = _now(page)
-            page.mouse.move(x0, y)
-            page.mouse.down()
-            page.mouse.move(x1, y, steps=10)
-            page.mouse.up()
+            page.mouse_move(x0, y)
+            page.mouse_button(down=True)
+            page.mouse_move(x1, y, steps=10)
+            page.mouse_button(down=False)
             timed("drag", i, _last_input(page, ["pointermove", "pointerup"]), since)
         # held key: BURST_KEYS presses BURST_INTERVAL_MS apart, faster than a step; the
         # time is from the last press to the last picture, which must be the last value
@@ -423,23 +570,23 @@ def run_notebook(browser, base: str, token: str, row: str, keys: int, drags: int
             name = names[i % count]
             spec = mirror.specs[name]
             up = (i // count) % 2 == 0
-            if mirror.values[name] + BURST_KEYS * spec.step > spec.maximum:
-                up = False
-            elif mirror.values[name] - BURST_KEYS * spec.step < spec.minimum:
-                up = True
-            handles.nth(i % count).focus()
+            room_up = (spec.maximum - mirror.values[name]) / spec.step  # steps to each end
+            room_down = (mirror.values[name] - spec.minimum) / spec.step
+            if min(room_up, room_down) < BURST_KEYS:  # towards the end further away
+                up = room_up >= room_down
+            _in_box(page, ".noUi-handle", i % count, "focus")
             since = _now(page)
             for _ in range(BURST_KEYS):
-                page.keyboard.press("ArrowRight" if up else "ArrowLeft")
-                page.wait_for_timeout(BURST_INTERVAL_MS)
+                page.press("ArrowRight" if up else "ArrowLeft")
+                time.sleep(BURST_INTERVAL_MS / 1000)
             timed("burst", i, _last_input(page, ["keydown"]), since, name)
     except Exception:
         shot = Path(tempfile.gettempdir()) / f"crashmodel-live-{notebook}-{index}.png"
-        page.screenshot(path=str(shot), full_page=True)
+        page.screenshot(shot)
         print(f"{notebook}: failed; the page is in {shot}", file=sys.stderr)
         raise
     finally:
-        context.close()
+        page.close()
         shutdown_kernels(base, token)
     return result
 
@@ -474,9 +621,7 @@ def run(notebooks=None, keys=12, drags=6, bursts=2, seed=1, against=None) -> dic
         servers = {label: stack.enter_context(jupyter_server(files, root))
                    for label, root in roots.items()}
         playwright = stack.enter_context(sync_playwright())
-        browser = playwright.chromium.launch(executable_path=CHROMIUM,
-                                             args=["--no-sandbox", "--disable-gpu"])
-        stack.callback(browser.close)
+        browser_url = stack.enter_context(chromium())
         for index, row in enumerate(rows):
             order = list(roots) if index % 2 == 0 else list(roots)[::-1]
             for label in order:
@@ -485,7 +630,8 @@ def run(notebooks=None, keys=12, drags=6, bursts=2, seed=1, against=None) -> dic
                 base, token = servers[label]
                 rng = np.random.default_rng([seed, index])
                 results[label].append(
-                    run_notebook(browser, base, token, row, keys, drags, bursts, rng))
+                    run_notebook(playwright, browser_url, base, token, row, keys, drags,
+                                 bursts, rng))
     return results
 
 
