@@ -556,8 +556,12 @@ def run_notebook(playwright, browser_url: str, base: str, token: str, row: str, 
             x0 = box_handle["x"] + box_handle["width"] / 2
             y = box_handle["y"] + box_handle["height"] / 2
             x1 = box_track["x"] + box_track["width"] * rng.uniform(0.1, 0.9)
-            if abs(x1 - x0) < 20:
-                x1 = x0 + (40 if x0 < box_track["x"] + box_track["width"] / 2 else -40)
+            # at least a step and a bit (and 20 px) away, so that the value changes
+            spec = mirror.specs[names[i % count]]
+            positions = round((spec.maximum - spec.minimum) / spec.step)
+            shift = max(20.0, 1.2 * box_track["width"] / max(positions, 1))
+            if abs(x1 - x0) < shift:
+                x1 = x0 + (shift if x0 < box_track["x"] + box_track["width"] / 2 else -shift)
             since = _now(page)
             page.mouse_move(x0, y)
             page.mouse_button(down=True)
