@@ -166,6 +166,16 @@ window.__benchSettled = (since, quiet, timeout) => new Promise(resolve => {
 KEY_CODES = {"ArrowRight": 39, "ArrowLeft": 37}
 
 
+def _stop(process: subprocess.Popen) -> None:
+    """End a process started in a session of its own, with all its children."""
+    os.killpg(process.pid, signal.SIGTERM)
+    try:
+        process.wait(timeout=15)
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+
+
 @contextmanager
 def chromium():
     """Debian's Chromium, headless, offline but for 127.0.0.1, with a DevTools port;
@@ -190,12 +200,7 @@ def chromium():
             time.sleep(0.1)
         yield found.group(1)
     finally:
-        os.killpg(process.pid, signal.SIGTERM)
-        try:
-            process.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            os.killpg(process.pid, signal.SIGKILL)
-            process.wait()
+        _stop(process)
         log.close()
         shutil.rmtree(profile, ignore_errors=True)
 
@@ -333,12 +338,7 @@ def jupyter_server(notebooks: list[str], root: Path = ROOT):
         try:
             yield base, token
         finally:
-            os.killpg(server.pid, signal.SIGTERM)
-            try:
-                server.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                os.killpg(server.pid, signal.SIGKILL)
-                server.wait()
+            _stop(server)
             log.close()
     finally:
         shutil.rmtree(work, ignore_errors=True)
