@@ -227,8 +227,8 @@ def test_glyphs_are_kept_with_this_matplotlib():
     import matplotlib
 
     major, minor = (int(part) for part in matplotlib.__version__.split(".")[:2])
-    assert sliders.GlyphKeepingRenderer.KEEPS == ((major, minor) >= (3, 11))
-    assert sliders.GlyphKeepingRenderer.KEEPS
+    assert sliders._GlyphKeepingRenderer.KEEPS == ((major, minor) >= (3, 11))
+    assert sliders._GlyphKeepingRenderer.KEEPS
 
 
 TEXTS = [("δm", 0.0, 12.0), ("(δm, Kδm)", 0.0, 11.0), ("37.3 km/h", 90.0, 12.0),
@@ -241,7 +241,7 @@ def test_kept_glyphs_draw_what_a_fresh_draw_at_the_whole_pixel_draws(text, angle
     for pixel the text drawn afresh there by matplotlib's own Agg renderer at the nearest
     whole pixel."""
     first, second = (31.7, 52.2), (58.4, 40.6)  # fractions of a pixel on purpose
-    kept, renderer = _text_pixels(sliders.GlyphKeepingRenderer, [
+    kept, renderer = _text_pixels(sliders._GlyphKeepingRenderer, [
         (*first, text, angle, "black", points), (*second, text, angle, "#c0392b", points)])
     assert len(renderer._texts) == 1  # the second draw came from the glyphs kept
     fresh, _ = _text_pixels(sliders.RendererAgg, [
@@ -253,22 +253,22 @@ def test_kept_glyphs_draw_what_a_fresh_draw_at_the_whole_pixel_draws(text, angle
 def test_kept_glyphs_are_those_of_the_string_font_and_angle():
     draws = [(40, 40, "C1", 0.0, "black", 12.0), (40, 40, "C2", 0.0, "black", 12.0),
              (40, 40, "C1", 90.0, "black", 12.0), (40, 40, "C1", 0.0, "black", 11.0)]
-    kept, renderer = _text_pixels(sliders.GlyphKeepingRenderer, draws)
+    kept, renderer = _text_pixels(sliders._GlyphKeepingRenderer, draws)
     fresh, _ = _text_pixels(sliders.RendererAgg, draws)
     assert len(renderer._texts) == 4 and np.array_equal(kept, fresh)
 
 
 def test_mathtext_is_drawn_as_agg_draws_it():
     draws = [(20.3, 50.6, r"$\delta_r^2$", 0.0, "black", 12.0)]
-    kept, renderer = _text_pixels(sliders.GlyphKeepingRenderer, draws)
+    kept, renderer = _text_pixels(sliders._GlyphKeepingRenderer, draws)
     fresh, _ = _text_pixels(sliders.RendererAgg, draws)
     assert kept.any() and np.array_equal(kept, fresh) and not renderer._texts
 
 
 def test_without_kept_glyphs_text_is_drawn_where_matplotlib_puts_it(monkeypatch):
-    monkeypatch.setattr(sliders.GlyphKeepingRenderer, "KEEPS", False)
+    monkeypatch.setattr(sliders._GlyphKeepingRenderer, "KEEPS", False)
     draws = [(31.7, 52.2, "δm", 0.0, "black", 12.0)]
-    kept, renderer = _text_pixels(sliders.GlyphKeepingRenderer, draws)
+    kept, renderer = _text_pixels(sliders._GlyphKeepingRenderer, draws)
     fresh, _ = _text_pixels(sliders.RendererAgg, draws)
     assert kept.any() and np.array_equal(kept, fresh) and not renderer._texts
 
@@ -276,7 +276,7 @@ def test_without_kept_glyphs_text_is_drawn_where_matplotlib_puts_it(monkeypatch)
 def test_glyphs_kept_are_those_of_the_last_texts(monkeypatch):
     monkeypatch.setattr(sliders, "TEXTS_KEPT", 3)
     draws = [(40, 40, f"{k}", 0.0, "black", 12.0) for k in range(6)]
-    _, renderer = _text_pixels(sliders.GlyphKeepingRenderer, draws)
+    _, renderer = _text_pixels(sliders._GlyphKeepingRenderer, draws)
     assert [key[0] for key in renderer._texts] == ["3", "4", "5"]
 
 
@@ -294,4 +294,12 @@ def test_the_static_picture_is_drawn_as_matplotlib_draws_it():
         slider_figure.figure.savefig(out, format="png", dpi=2 * slider_figure.figure.dpi)
         pictures.append(_pixels(out.getvalue()))
     assert np.array_equal(*pictures)
-    assert isinstance(live.figure.canvas.get_renderer(), sliders.GlyphKeepingRenderer)
+    assert isinstance(live.figure.canvas.get_renderer(), sliders._GlyphKeepingRenderer)
+
+
+def test_glyph_recorder_passes_every_other_call_to_the_renderer():
+    """While a text is drawn the recorder stands in for Agg's C++ renderer: anything
+    but a glyph image goes straight through."""
+    core = sliders.RendererAgg(20, 10, 100)._renderer
+    recorder = sliders._GlyphRecorder(core)
+    assert recorder.clear == core.clear and recorder.copy_from_bbox == core.copy_from_bbox

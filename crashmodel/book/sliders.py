@@ -12,9 +12,9 @@ PNG bytes) is fetched through the browser's network process first, 2-4 ms
 more per move on a 2-core machine.  The PNG is written by a small
 lossless encoder that is several times faster than Pillow's on these
 flat-coloured plots (see ``benchmarks/live.py`` for the end-to-end timing).
-The figure's own Agg canvas keeps the glyphs of every text it has drawn
-(:class:`GlyphKeepingRenderer`), which halves a full draw and most of a
-blitted move.
+The figure's own Agg canvas keeps the glyph images of every text it has
+drawn and places text on whole pixels, which halves a full draw and most of
+a blitted move.
 
 Needs matplotlib, ipywidgets and isal (``pip install "crashmodel[book]"``).
 """
@@ -40,7 +40,7 @@ from matplotlib.ft2font import FT2Font
 from matplotlib.figure import Figure
 from matplotlib.transforms import Bbox
 
-__all__ = ["Slider", "SliderFigure", "GlyphKeepingRenderer", "encode_png", "png_data_url"]
+__all__ = ["Slider", "SliderFigure", "encode_png", "png_data_url"]
 
 MAX_WIDTH_PX = 660  # widest live figure in a notebook or on a book page [px]
 # cached backgrounds of a blitted figure, one per set of axis ranges (at most 2.2 MB each
@@ -134,7 +134,7 @@ class _GlyphRecorder:
         return getattr(self.core, name)
 
 
-class GlyphKeepingRenderer(RendererAgg):
+class _GlyphKeepingRenderer(RendererAgg):
     """An Agg renderer that draws plain text on whole pixels and keeps its glyph images.
 
     Matplotlib lays out and rasterises a text's glyphs each time it is drawn,
@@ -183,7 +183,7 @@ class GlyphKeepingRenderer(RendererAgg):
 
 class _SliderCanvas(FigureCanvasAgg):
     """The Agg canvas of a slider figure: at the figure's own dpi its renderer is a
-    :class:`GlyphKeepingRenderer`; printed at another dpi (the static page's "retina"
+    ``_GlyphKeepingRenderer``; printed at another dpi (the static page's "retina"
     picture) it draws as matplotlib does."""
 
     def __init__(self, figure):
@@ -194,7 +194,7 @@ class _SliderCanvas(FigureCanvasAgg):
         width, height = self.get_width_height(physical=True)
         key = width, height, self.figure.dpi
         if self._lastKey != key:
-            kind = GlyphKeepingRenderer if self.figure.dpi == self._own_dpi else RendererAgg
+            kind = _GlyphKeepingRenderer if self.figure.dpi == self._own_dpi else RendererAgg
             self.renderer = kind(width, height, self.figure.dpi)
             self._lastKey = key
         return self.renderer
@@ -250,7 +250,11 @@ class SliderFigure:
     sliders' values: the static parts come from the cached picture, drawn by
     the same Agg renderer.  It is shown by ``image``, an
     ``ipywidgets.Image`` at the figure's own pixel size, drawn at most
-    ``MAX_WIDTH_PX`` wide and narrower on a narrow screen.
+    ``MAX_WIDTH_PX`` wide and narrower on a narrow screen.  In it each text
+    sits on the whole pixel nearest to where matplotlib 3.11 would put it
+    (within half a pixel), so that its glyph images can be kept and laid down
+    again; the figure shown above the sliders, at twice the resolution, is
+    drawn by matplotlib as it is.
     """
 
     def __init__(self, figure: Figure, sliders: dict, update: Callable[..., str], animated=()):
