@@ -125,7 +125,6 @@ def test_profile_editor_needs_two_points():
         profile_editor([100.0])
 
 
-
 @pytest.mark.parametrize("name", sorted(BUILDERS))
 def test_kept_backgrounds_are_the_figure_as_drawn_now(name):
     """A move reuses backgrounds (of the whole figure, or of each Axes laid over the figure

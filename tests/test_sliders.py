@@ -189,7 +189,6 @@ def _two_axes_figure(layout):
     return SliderFigure(figure, specs, update, animated=[line])
 
 
-
 @pytest.mark.parametrize("layout,composes", [("stacked", True), ("blank", True),
                                              ("twin", False), ("titled", False)])
 def test_axes_are_drawn_one_at_a_time_only_where_they_do_not_overlap(layout, composes):

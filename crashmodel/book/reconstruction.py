@@ -9,6 +9,7 @@ km/h, lb/in, lb/in**2, lb) and draws.
 from __future__ import annotations
 
 import html
+from functools import lru_cache, partial
 
 import ipywidgets as widgets
 import numpy as np
@@ -171,14 +172,8 @@ def delta_v_bands(vehicle1=None, vehicle2=None, fixed_restitution=rc.ILLUSTRATIV
     ax.plot([], [], color="black", linewidth=1.4, label="5th to 95th percentile")
     ax.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False)
     cache = {}  # the bands already drawn: (standard deviations, restitution choice) -> km/h
-    analysed = {}  # the analyses already made: restitution choice -> result
-
-    def analyses(fixed):
-        """The three analyses at a fixed e: CRASH3's and the model's are made once."""
-        for choice in choices(fixed).values():
-            if choice not in analysed:
-                analysed[choice] = rc.damage_analysis(vehicle1, vehicle2, choice)
-        return {label: analysed[choice] for label, choice in choices(fixed).items()}
+    # each restitution choice analysed once: CRASH3's and the model's never change
+    analysis = lru_cache(maxsize=None)(partial(rc.damage_analysis, vehicle1, vehicle2))
 
     def bands(std_A_percent, std_B_percent, std_crush_mm, std_mass_kg, fixed):
         spread = dict(relative_std_A=std_A_percent / 100.0, relative_std_B=std_B_percent / 100.0,
@@ -196,12 +191,13 @@ def delta_v_bands(vehicle1=None, vehicle2=None, fixed_restitution=rc.ILLUSTRATIV
         return {label: cache[(key, choice)] for label, choice in choices(fixed).items()}
 
     def update(fixed_restitution, std_A_percent, std_B_percent, std_crush_mm, std_mass_kg):
-        analyses_now = analyses(fixed_restitution)
+        analyses = {label: analysis(choice)
+                    for label, choice in choices(fixed_restitution).items()}
         ranges = bands(std_A_percent, std_B_percent, std_crush_mm, std_mass_kg,
                        fixed_restitution)
         highest = 0.0
         text = []
-        for group, (label, r) in enumerate(analyses_now.items()):
+        for group, (label, r) in enumerate(analyses.items()):
             low, high = ranges[label]
             for car in (0, 1):
                 bars[car][group].set_height(ms_to_kmh(float(r.delta_v[car])))
@@ -215,7 +211,7 @@ def delta_v_bands(vehicle1=None, vehicle2=None, fixed_restitution=rc.ILLUSTRATIV
                         f" km/h [{low[1]:.1f}, {high[1]:.1f}]")
         style.follow_limit(ax, "y", 1.15 * highest)  # headroom for the legend and labels
         return "<br>".join(text) + (
-            f"<br>closing speed {ms_to_kmh(analyses_now['CRASH3, e = 0'].closing_speed):.1f} km/h "
+            f"<br>closing speed {ms_to_kmh(analyses['CRASH3, e = 0'].closing_speed):.1f} km/h "
             f"under every choice; in brackets the 5th and 95th percentiles of "
             f"{rc.ILLUSTRATIVE_SAMPLES} samples")
 
