@@ -222,13 +222,7 @@ class DevToolsPage:
 
     def send(self, method: str, **params):
         self._id += 1
-        self._socket.send(json.dumps({"id": self._id, "method": method, "params": params}))
-        while True:
-            reply = json.loads(self._socket.recv())
-            if reply.get("id") == self._id:
-                if "error" in reply:
-                    raise RuntimeError(f"{method}: {reply['error']}")
-                return reply["result"]
+        return _request(self._socket, self._id, method, params)
 
     def evaluate(self, expression: str):
         """The value of a script expression (a promise is awaited)."""
@@ -274,12 +268,21 @@ class DevToolsPage:
         self._socket.close()
         browser = websocket.create_connection(self._browser_url, suppress_origin=True)
         try:
-            browser.send(json.dumps({"id": 1, "method": "Target.closeTarget",
-                                     "params": {"targetId": self._target}}))
-            while json.loads(browser.recv()).get("id") != 1:
-                pass
+            _request(browser, 1, "Target.closeTarget", {"targetId": self._target})
         finally:
             browser.close()
+
+
+def _request(socket, number: int, method: str, params: dict):
+    """Send DevTools command ``number`` on ``socket`` and return its result (events and
+    other replies are passed over)."""
+    socket.send(json.dumps({"id": number, "method": method, "params": params}))
+    while True:
+        reply = json.loads(socket.recv())
+        if reply.get("id") == number:
+            if "error" in reply:
+                raise RuntimeError(f"{method}: {reply['error']}")
+            return reply["result"]
 
 
 def free_port() -> int:
