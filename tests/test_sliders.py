@@ -4,6 +4,7 @@ live image widget gets it, and the PNG encoder loses nothing."""
 import base64
 import io
 
+import ipywidgets
 import numpy as np
 import pytest
 from matplotlib.figure import Figure
@@ -81,6 +82,37 @@ def test_a_move_shows_the_new_picture_in_a_notebook(monkeypatch):
     assert np.abs(_pixels(start) - _pixels(shown[-1])).max() > 100
     figure.set(slope=1.0)
     assert len(box.children) == 3 and len(shown) == 2  # the picture joins the panel once
+
+
+def _sent(widget, monkeypatch) -> list:
+    """The messages ``widget`` sends to the page from now on."""
+    sent = []
+    monkeypatch.setattr(widget, "_send", lambda msg, buffers=None: sent.append(msg))
+    return sent
+
+
+def test_a_move_from_the_page_is_not_echoed_back(monkeypatch):
+    figure = _line_figure(True)
+    slider = figure.sliders["slope"]
+    sent = _sent(slider, monkeypatch)
+    slider.set_state({"value": 1.3})  # what the page sends when a reader moves it
+    assert slider.value == 1.3 and figure.readout.value == "slope 1.3"
+    assert sent == []
+    # ipywidgets' own slider answers the same message with an echo
+    plain = ipywidgets.FloatSlider(min=0.5, max=2.0, step=0.1, value=1.0)
+    sent = _sent(plain, monkeypatch)
+    plain.set_state({"value": 1.3})
+    assert [msg["method"] for msg in sent] == ["echo_update"]
+
+
+def test_a_value_set_in_the_kernel_still_reaches_the_page(monkeypatch):
+    slider = _line_figure(True).sliders["slope"]
+    sent = _sent(slider, monkeypatch)
+    slider.value = 1.5
+    slider.set_state({"value": 9.0})  # beyond the range: clamped, and the page is told
+    assert slider.value == 2.0
+    assert [(msg["method"], msg["state"]) for msg in sent] == [
+        ("update", {"value": 1.5}), ("update", {"value": 2.0})]
 
 
 def test_live_figure_is_at_most_a_text_column_wide():

@@ -39,6 +39,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
 from matplotlib.ft2font import FT2Font
 from matplotlib.figure import Figure
 from matplotlib.transforms import Bbox
+from traitlets import CFloat
 
 __all__ = ["Slider", "SliderFigure", "encode_png", "png_data_url"]
 
@@ -200,6 +201,22 @@ class _SliderCanvas(FigureCanvasAgg):
         return self.renderer
 
 
+class _FloatSlider(widgets.FloatSlider):
+    """``ipywidgets.FloatSlider`` whose moves the kernel does not echo back.
+
+    ipywidgets 8 answers each value a page sends with an ``echo_update``
+    message holding the same value, for the other pages that may show the
+    same kernel's widgets.  The page that moved the slider has the value
+    already, but handles the echo ahead of the new picture: on a 2-core
+    machine about 4 ms of a 45 ms step (``benchmarks/live.py``).  Without
+    it, a value the kernel sets (``SliderFigure.set`` in a cell, or the
+    range clamping a value) reaches the page as before; a second page open
+    on the same kernel sees the new picture but not the slider's new place.
+    """
+
+    value = CFloat(0.0, help="Float value").tag(sync=True, echo_update=False)
+
+
 @dataclass(frozen=True)
 class Slider:
     """What a slider controls: its label (with unit), range, step and start value."""
@@ -212,10 +229,12 @@ class Slider:
     readout_format: str = ".1f"
 
     def widget(self) -> widgets.FloatSlider:
+        """The slider: an ``ipywidgets.FloatSlider`` whose moves the kernel does not
+        echo back to the page (one widget message less a move)."""
         # A slider's positions are min + k step: start the grid where the start value lies on
         # it (at most one step below the minimum), so a reader can move back to the page's value.
         below = math.ceil((self.value - self.minimum) / self.step - 1e-9)
-        return widgets.FloatSlider(
+        return _FloatSlider(
             value=self.value, min=self.value - below * self.step, max=self.maximum, step=self.step,
             description=self.description, readout_format=self.readout_format,
             continuous_update=False, style={"description_width": "17em"},
