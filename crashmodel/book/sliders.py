@@ -207,11 +207,12 @@ class _FloatSlider(widgets.FloatSlider):
     ipywidgets 8 answers each value a page sends with an ``echo_update``
     message holding the same value, for the other pages that may show the
     same kernel's widgets.  The page that moved the slider has the value
-    already, but handles the echo ahead of the new picture: on a 2-core
-    machine about 4 ms of a 45 ms step (``benchmarks/live.py``).  Without
-    it, a value the kernel sets (``SliderFigure.set`` in a cell, or the
-    range clamping a value) reaches the page as before; a second page open
-    on the same kernel sees the new picture but not the slider's new place.
+    already, but handles the echo (in JupyterLab, like every kernel
+    message) while the new picture is on its way: one of the five messages
+    a move brought back.  Without it, a value the kernel sets
+    (``SliderFigure.set`` in a cell, or the range clamping a value) reaches
+    the page as before; a second page open on the same kernel sees the new
+    picture but not the slider's new place.
     """
 
     value = CFloat(0.0, help="Float value").tag(sync=True, echo_update=False)
