@@ -128,12 +128,18 @@ def test_no_notebook_no_picture_sent(monkeypatch):
     figure.widget()
 
 
-@pytest.mark.parametrize("transparent", [False, True])
-def test_png_encoder_is_lossless(transparent):
+@pytest.mark.parametrize("kind", ["opaque", "transparent", "one pixel 254", "a strided view"])
+def test_png_encoder_is_lossless(kind):
     rng = np.random.default_rng(7)
     rgba = rng.integers(0, 256, size=(37, 53, 4), dtype=np.uint8)
-    if not transparent:
+    if kind != "transparent":
         rgba[:, :, 3] = 255
+    if kind == "one pixel 254":  # the only one not opaque: the alpha channel is kept
+        rgba[36, 52, 3] = 254
+    if kind == "a strided view":  # every other column of a wider picture
+        rgba = np.repeat(rgba, 2, axis=1)[:, ::2]
+        assert not rgba.flags.c_contiguous
+    transparent = kind in ("transparent", "one pixel 254")
     png = sliders.encode_png(rgba)
     decoded = Image.open(io.BytesIO(png))
     decoded.load()  # checks every chunk's CRC and the deflate stream
