@@ -371,6 +371,13 @@ class NotebookResult:
     image_size: tuple = ()
 
 
+def result_from_json(data: dict) -> NotebookResult:
+    """A NotebookResult as ``benchmarks/run.py --json`` wrote it (``dataclasses.asdict``)."""
+    return NotebookResult(**{**data, "moves": [Move(**move) for move in data["moves"]],
+                             "load_average": tuple(data["load_average"]),
+                             "image_size": tuple(data["image_size"])})
+
+
 def _pixels(png: bytes) -> np.ndarray:
     from PIL import Image
 

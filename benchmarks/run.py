@@ -8,9 +8,10 @@ Run from the repository root, in the environment of requirements.txt:
     python benchmarks/run.py --only nhtsa  # one section: sliders, core, simulation, nhtsa,
                                            # reconstruction or jobs
     python benchmarks/run.py --live     # only the live sliders, end to end in JupyterLab
-                                        # in Chromium (about 7 minutes a run; --repeat N)
+                                        # in Chromium (about 5 minutes a run; --repeat N)
     python benchmarks/run.py --live --against ../main-checkout
                                         # the same, beside another checkout, load-matched
+    python benchmarks/run.py --pool a.json b.json  # the runs stored by --live --json, pooled
 
 The table gives the median and the 95th percentile of repeated timings, the
 target, and the ratio to the baseline where there is one.  Exit status 1 when
@@ -353,6 +354,27 @@ def bench_live(args):
     return ok
 
 
+def pool_live(files) -> None:
+    """The live table of every run that ``--live --json`` stored in ``files``, pooled per
+    checkout ("this": the checkout that ran it; "against": the one beside it)."""
+    import json
+
+    import live
+
+    runs, steps = {}, {}
+    for name in files:
+        data = json.loads(Path(name).read_text())
+        for label, stored in data["runs"].items():
+            runs.setdefault(label, []).extend(
+                [live.result_from_json(result) for result in run] for run in stored)
+        for label, rows in data["kernel_steps_s"].items():
+            for row, samples in rows.items():
+                steps.setdefault(label, {}).setdefault(row, []).extend(samples)
+    for label, pooled in runs.items():
+        text, _ = live.table(pooled, steps[label])
+        print(f"{label}: {len(pooled)} runs pooled from {', '.join(map(str, files))}\n{text}\n")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--no-jobs", action="store_true", help="skip the book build and test suite")
@@ -367,6 +389,8 @@ def main():
     parser.add_argument("--bursts", type=int, default=2, help="held-key bursts per notebook")
     parser.add_argument("--against", help="live: also run another checkout, load-matched")
     parser.add_argument("--json", help="live: also write every sample to this file")
+    parser.add_argument("--pool", nargs="+", metavar="FILE",
+                        help="live: print the table of the runs stored by --json in these files")
     parser.add_argument("--kernel-steps", metavar="FILE", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.kernel_steps:  # for --against: this checkout's kernel-side steps, as JSON
@@ -376,6 +400,9 @@ def main():
 
         Path(args.kernel_steps).write_text(json.dumps(
             kernel_steps(args.notebooks or list(live.NOTEBOOKS))))
+        return 0
+    if args.pool:
+        pool_live(args.pool)
         return 0
     if args.live:
         print(f"crashmodel {cm.__version__}, {os.cpu_count()} cores, "
