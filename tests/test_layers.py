@@ -181,7 +181,8 @@ def paper_literals(source: str):
     found = []
     for token in tokenize.generate_tokens(io.StringIO(source).readline):
         if token.type == tokenize.NUMBER:
-            value = float(token.string.replace("_", "").rstrip("jJ"))
+            value = ast.literal_eval(token.string)  # any literal: 1_476, 0x5C4, 2e3, 4j
+            value = abs(value) if isinstance(value, complex) else float(value)
             if any(abs(value - x) <= 1e-9 * abs(x) for x in PAPER_NUMBERS):
                 found.append((token.start[0], token.string))
         elif token.type in (tokenize.STRING, tokenize.COMMENT):
@@ -194,6 +195,8 @@ def test_the_literal_search_finds_what_it_looks_for():
     assert paper_literals("x = f'rebound 7.5 km/h'  # at 56 km/h") == [(1, "7.5 km/h"),
                                                                        (1, "56 km/h")]
     assert paper_literals("width = 7.6; n = 560; label = 'v0 = 14 km/h'") == []
+    assert paper_literals("mass = 0x5C4 or 1_476; mask = 0xFF000000") == [(1, "0x5C4"),
+                                                                          (1, "1_476")]
 
 
 @pytest.mark.parametrize("where, source", list(_sources()), ids=lambda x: x if "\n" not in x
