@@ -39,6 +39,7 @@ from __future__ import annotations
 import base64
 import io
 import json
+import math
 import os
 import re
 import secrets
@@ -588,9 +589,15 @@ def run_notebook(playwright, browser_url: str, base: str, token: str, row: str, 
             room_down = (mirror.values[name] - spec.minimum) / spec.step
             if min(room_up, room_down) < BURST_KEYS:  # towards the end further away
                 up = room_up >= room_down
+            # a slider of fewer positions (the NHTSA filter class has four) takes as many
+            # presses as it has steps that way, so that the last press still moves it
+            presses = min(BURST_KEYS, math.floor(max(room_up, room_down) + 1e-9))
+            if presses < BURST_KEYS:
+                result.notes.append(f"burst {i}: {presses} presses, the steps {name} has "
+                                    f"towards its {'top' if up else 'bottom'}")
             _in_box(page, ".noUi-handle", i % count, "focus")
             since = _now(page)
-            for _ in range(BURST_KEYS):
+            for _ in range(presses):
                 page.press("ArrowRight" if up else "ArrowLeft")
                 time.sleep(BURST_INTERVAL_MS / 1000)
             timed("burst", i, _last_input(page, ["keydown"]), since, name)
@@ -705,9 +712,11 @@ def table(runs: list[list[NotebookResult]], kernel_steps: dict) -> tuple[str, bo
         f"input → painted (arrow keys and drags): last input event to the presentation of the "
         f"last new figure image, as Chromium's Element Timing reports it (targets: median ≤ "
         f"{MEDIAN_TARGET_MS:g} ms, p95 ≤ {P95_TARGET_MS:g} ms). 2 frames: the same moves timed to "
-        f"the image decoded and two animation frames later, as in earlier runs. →sent/→recv/→page/→dec: medians [ms] from the input to the "
-        f"first WebSocket message out, the largest message in (the picture), the image in the "
-        f"page, decoded. held key: {BURST_KEYS} presses {BURST_INTERVAL_MS} ms apart, last press to "
-        f"last picture. final: after every move the figure shows the sliders' last values. "
-        f"load 1 min: os.getloadavg() at the start of each notebook, min–max over the runs.")
+        f"the image decoded and two animation frames later, as in earlier runs. "
+        f"→sent/→recv/→page/→dec: medians [ms] from the input to the first WebSocket message "
+        f"out, the largest message in (the picture), the image in the page, decoded. held key: "
+        f"{BURST_KEYS} presses {BURST_INTERVAL_MS} ms apart (fewer, noted, on a slider with "
+        f"fewer steps that way), last press to last picture. final: after every move the "
+        f"figure shows the sliders' last values. load 1 min: os.getloadavg() at the start of "
+        f"each notebook, min–max over the runs.")
     return "\n".join(lines), all_ok
