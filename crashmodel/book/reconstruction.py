@@ -9,7 +9,7 @@ km/h, lb/in, lb/in**2, lb) and draws.
 from __future__ import annotations
 
 import html
-from functools import lru_cache, partial
+from functools import lru_cache
 
 import ipywidgets as widgets
 import numpy as np
@@ -35,8 +35,10 @@ def choices(fixed_restitution) -> dict:
             "fixed e": fixed_restitution}
 
 
-def _analyses(vehicle1, vehicle2, fixed_restitution):
-    return {label: rc.damage_analysis(vehicle1, vehicle2, choice)
+def _analyses(vehicle1, vehicle2, fixed_restitution, analyse=rc.damage_analysis):
+    """label -> the analysis of the two cars under each restitution choice; ``analyse`` is
+    :func:`crashmodel.damage_analysis` or a cached stand-in with the same arguments."""
+    return {label: analyse(vehicle1, vehicle2, choice)
             for label, choice in choices(fixed_restitution).items()}
 
 
@@ -173,7 +175,7 @@ def delta_v_bands(vehicle1=None, vehicle2=None, fixed_restitution=rc.ILLUSTRATIV
     ax.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False)
     cache = {}  # the bands already drawn: (standard deviations, restitution choice) -> km/h
     # each restitution choice analysed once: CRASH3's and the model's never change
-    analysis = lru_cache(maxsize=None)(partial(rc.damage_analysis, vehicle1, vehicle2))
+    analysis = lru_cache(maxsize=None)(rc.damage_analysis)
 
     def bands(std_A_percent, std_B_percent, std_crush_mm, std_mass_kg, fixed):
         spread = dict(relative_std_A=std_A_percent / 100.0, relative_std_B=std_B_percent / 100.0,
@@ -191,8 +193,7 @@ def delta_v_bands(vehicle1=None, vehicle2=None, fixed_restitution=rc.ILLUSTRATIV
         return {label: cache[(key, choice)] for label, choice in choices(fixed).items()}
 
     def update(fixed_restitution, std_A_percent, std_B_percent, std_crush_mm, std_mass_kg):
-        analyses = {label: analysis(choice)
-                    for label, choice in choices(fixed_restitution).items()}
+        analyses = _analyses(vehicle1, vehicle2, fixed_restitution, analysis)
         ranges = bands(std_A_percent, std_B_percent, std_crush_mm, std_mass_kg,
                        fixed_restitution)
         highest = 0.0
