@@ -259,6 +259,14 @@ def _text_pixels(renderer_class, draws, size=(160, 90), dpi=100):
     return np.asarray(renderer.buffer_rgba()).copy(), renderer
 
 
+def _kept_and_fresh(draws):
+    """The same draws by the glyph-keeping renderer and by matplotlib's own:
+    (its pixels, matplotlib's pixels, the glyph-keeping renderer)."""
+    kept, renderer = _text_pixels(sliders._GlyphKeepingRenderer, draws)
+    fresh, _ = _text_pixels(sliders.RendererAgg, draws)
+    return kept, fresh, renderer
+
+
 def test_glyphs_are_kept_with_this_matplotlib():
     """The pinned matplotlib (3.11+) lays out text in Python: the renderer keeps glyphs."""
     import matplotlib
@@ -290,23 +298,20 @@ def test_kept_glyphs_draw_what_a_fresh_draw_at_the_whole_pixel_draws(text, angle
 def test_kept_glyphs_are_those_of_the_string_font_and_angle():
     draws = [(40, 40, "C1", 0.0, "black", 12.0), (40, 40, "C2", 0.0, "black", 12.0),
              (40, 40, "C1", 90.0, "black", 12.0), (40, 40, "C1", 0.0, "black", 11.0)]
-    kept, renderer = _text_pixels(sliders._GlyphKeepingRenderer, draws)
-    fresh, _ = _text_pixels(sliders.RendererAgg, draws)
+    kept, fresh, renderer = _kept_and_fresh(draws)
     assert len(renderer._texts) == 4 and np.array_equal(kept, fresh)
 
 
 def test_mathtext_is_drawn_as_agg_draws_it():
     draws = [(20.3, 50.6, r"$\delta_r^2$", 0.0, "black", 12.0)]
-    kept, renderer = _text_pixels(sliders._GlyphKeepingRenderer, draws)
-    fresh, _ = _text_pixels(sliders.RendererAgg, draws)
+    kept, fresh, renderer = _kept_and_fresh(draws)
     assert kept.any() and np.array_equal(kept, fresh) and not renderer._texts
 
 
 def test_without_kept_glyphs_text_is_drawn_where_matplotlib_puts_it(monkeypatch):
     monkeypatch.setattr(sliders._GlyphKeepingRenderer, "KEEPS", False)
     draws = [(31.7, 52.2, "δm", 0.0, "black", 12.0)]
-    kept, renderer = _text_pixels(sliders._GlyphKeepingRenderer, draws)
-    fresh, _ = _text_pixels(sliders.RendererAgg, draws)
+    kept, fresh, renderer = _kept_and_fresh(draws)
     assert kept.any() and np.array_equal(kept, fresh) and not renderer._texts
 
 
