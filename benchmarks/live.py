@@ -146,6 +146,9 @@ window.__benchWatch = root => {
     seen.set(img, img.getAttribute('src'));
   });
 };
+// The newest figure <img> of the slider box being timed (the live picture).
+window.__benchImage = () => { const all = window.__box.querySelectorAll('img');
+                              return all[all.length - 1]; };
 // Resolves when a move that ended at `since` has painted and then nothing new for quiet ms.
 window.__benchSettled = (since, quiet, timeout) => new Promise(resolve => {
   const start = performance.now();
@@ -440,8 +443,8 @@ def _kernel_values(page: DevToolsPage, variable: str) -> dict:
 
 def _final_png(page: DevToolsPage) -> bytes:
     data = page.evaluate(
-        """(async () => { const all = window.__box.querySelectorAll('img');
-           const r = await fetch(all[all.length - 1].src); const b = new Uint8Array(await r.arrayBuffer());
+        """(async () => { const r = await fetch(window.__benchImage().src);
+           const b = new Uint8Array(await r.arrayBuffer());
            let s = ''; for (let i = 0; i < b.length; i += 8192) s += String.fromCharCode(...b.subarray(i, i + 8192));
            return btoa(s); })()""")
     return base64.b64decode(data)
@@ -546,9 +549,8 @@ def run_notebook(playwright, browser_url: str, base: str, token: str, row: str, 
         check("warm-up")
         time.sleep(0.5)
         result.image_size = tuple(page.evaluate(
-            "(() => { const all = window.__box.querySelectorAll('img'); const i = "
-            "all[all.length - 1]; return [i.naturalWidth, i.naturalHeight, i.clientWidth, "
-            "i.clientHeight]; })()"))
+            "(i => [i.naturalWidth, i.naturalHeight, i.clientWidth, i.clientHeight])"
+            "(window.__benchImage())"))
         result.load_average = os.getloadavg()
         count = page.evaluate("window.__box.querySelectorAll('.widget-slider').length")
         # keyboard: each slider in turn, one arrow-key step, then back
