@@ -416,34 +416,47 @@ def damage_analysis(vehicle1, vehicle2, restitution="crash3"):
     9.5033
     """
     _check_vehicles(vehicle1, vehicle2)
-    choice, e = _restitution_choice(restitution)
-    shape = v.broadcast(vehicle1=np.empty(vehicle1.shape), vehicle2=np.empty(vehicle2.shape),
-                        restitution=np.empty(np.shape(e)))
+    return _damage_analyses(vehicle1, vehicle2, [restitution])[0]
+
+
+def _damage_analyses(vehicle1, vehicle2, options):
+    """:func:`damage_analysis` of two checked vehicles under each restitution of ``options``.
+
+    What does not depend on the restitution (energies, closing speed,
+    forces, the model's restitution) is computed once for all of them.
+    """
+    choices = [_restitution_choice(option) for option in options]
+    shapes = [v.broadcast(vehicle1=np.empty(vehicle1.shape), vehicle2=np.empty(vehicle2.shape),
+                          restitution=np.empty(np.shape(e))) for _, e in choices]
     m1, m2 = vehicle1.mass, vehicle2.mass
     energy1, energy2 = vehicle1.crush_energy, vehicle2.crush_energy
     mu, absorbed, closing = _energy_balance(vehicle1, vehicle2)
-    if e is None:
-        e = model_impact(vehicle1, vehicle2).restitution
-    impulse = (1.0 + e) * mu * closing
     force1, force2 = vehicle1.peak_force, vehicle2.peak_force
+    speed1, speed2 = vehicle1.equivalent_barrier_speed, vehicle2.equivalent_barrier_speed
+    model_e = None
+    results = []
+    for (choice, e), shape in zip(choices, shapes):
+        if e is None:
+            if model_e is None:
+                model_e = model_impact(vehicle1, vehicle2).restitution
+            e = model_e
+        impulse = (1.0 + e) * mu * closing
 
-    def pair(first, second):
-        return np.stack([np.broadcast_to(first, shape), np.broadcast_to(second, shape)])
+        def pair(first, second):
+            return np.stack([np.broadcast_to(first, shape), np.broadcast_to(second, shape)])
 
-    scalar = shape == ()
+        def common(x):
+            return float(x) if shape == () else np.broadcast_to(x, shape).copy()
 
-    def common(x):
-        return float(x) if scalar else np.broadcast_to(x, shape).copy()
-
-    return DamageAnalysis(
-        crush_energy=pair(energy1, energy2), absorbed_energy=common(absorbed),
-        reduced_mass=common(mu), closing_speed=common(closing), restitution=common(e),
-        delta_v=pair(impulse / m1, impulse / m2),
-        equivalent_barrier_speed=pair(vehicle1.equivalent_barrier_speed,
-                                      vehicle2.equivalent_barrier_speed),
-        peak_force=pair(force1, force2), force_ratio=common(force1 / force2),
-        restitution_choice=choice,
-    )
+        results.append(DamageAnalysis(
+            crush_energy=pair(energy1, energy2), absorbed_energy=common(absorbed),
+            reduced_mass=common(mu), closing_speed=common(closing), restitution=common(e),
+            delta_v=pair(impulse / m1, impulse / m2),
+            equivalent_barrier_speed=pair(speed1, speed2),
+            peak_force=pair(force1, force2), force_ratio=common(force1 / force2),
+            restitution_choice=choice,
+        ))
+    return results
 
 
 _VEHICLE_PARAMETERS = ("mass", "A", "B", "crush", "damage_width", "pdof")
@@ -451,7 +464,7 @@ _VEHICLE_PARAMETERS = ("mass", "A", "B", "crush", "damage_width", "pdof")
 
 def propagate_damage_analysis(vehicle1, vehicle2, restitution="crash3", quantity="delta_v", *,
                               relative_std_A=None, relative_std_B=None, std_crush=None,
-                              std_mass=None, n=10_000, seed=None):
+                              std_mass=None, n=10_000, seed=None, draw_cache=None):
     """Monte Carlo band of a damage analysis with uncertain A, B, crush and masses.
 
     Each uncertain input of each car is drawn independently from a normal
@@ -483,6 +496,10 @@ def propagate_damage_analysis(vehicle1, vehicle2, restitution="crash3", quantity
         Number of samples.
     seed : int, numpy.random.Generator or None
         Seed of the random generator: the same seed draws the same samples.
+    draw_cache : crashmodel.DrawCache or None
+        Samples kept from earlier calls, as in :func:`crashmodel.propagate`:
+        with a fixed seed, a call that changes one standard deviation draws
+        only that input again.  The result is the same.
 
     Returns
     -------
@@ -529,7 +546,7 @@ def propagate_damage_analysis(vehicle1, vehicle2, restitution="crash3", quantity
     def analysed(**samples):
         cars = [DamagedVehicle(**{name: samples[f"{name}{i}"] for name in _VEHICLE_PARAMETERS})
                 for i in (1, 2)]
-        values = [getattr(damage_analysis(*cars, option), quantity) for option in options]
+        values = [getattr(analysis, quantity) for analysis in _damage_analyses(*cars, options)]
         if quantity in DamageAnalysis.PER_CAR:
             values = [np.moveaxis(value, 0, -1) for value in values]
         result = np.stack(values, axis=1) if several else values[0]
@@ -537,7 +554,7 @@ def propagate_damage_analysis(vehicle1, vehicle2, restitution="crash3", quantity
             result = np.broadcast_to(result, (n,) + np.shape(result))
         return result
 
-    return propagate(analysed, n=n, seed=seed, **distributions)
+    return propagate(analysed, n=n, seed=seed, draw_cache=draw_cache, **distributions)
 
 
 # ----------------------------------------------------------------------

@@ -34,6 +34,7 @@ with uncertain CRASH coefficients and mass::
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -41,7 +42,7 @@ from scipy import special, stats
 
 from . import _validation as v
 
-__all__ = ["Normal", "Uniform", "TruncatedNormal", "PropagationResult", "propagate",
+__all__ = ["Normal", "Uniform", "TruncatedNormal", "PropagationResult", "DrawCache", "propagate",
            "uncertain_profile_inputs"]
 
 
@@ -78,6 +79,9 @@ class Normal:
         n = _sampling(rng, n)
         return rng.normal(self.mean, self.std, size=(n,) + self.shape)
 
+    def _parameters(self) -> tuple:
+        return self.mean, self.std
+
     def __repr__(self) -> str:
         return f"Normal(mean={self.mean!r}, std={self.std!r})"
 
@@ -102,6 +106,9 @@ class Uniform:
         """Draw n samples, shape ``(n,) + shape``."""
         n = _sampling(rng, n)
         return rng.uniform(self.low, self.high, size=(n,) + self.shape)
+
+    def _parameters(self) -> tuple:
+        return self.low, self.high
 
     def __repr__(self) -> str:
         return f"Uniform(low={self.low!r}, high={self.high!r})"
@@ -162,14 +169,75 @@ class TruncatedNormal:
             draws = self.mean + self.std * z
         return np.clip(draws, self.low, self.high)  # guard the last ulp of the inverse CDF
 
+    def _parameters(self) -> tuple:
+        return self.mean, self.std, self.low, self.high
+
     def __repr__(self) -> str:
         return (f"TruncatedNormal(mean={self.mean!r}, std={self.std!r}, low={self.low!r}, "
                 f"high={self.high!r})")
 
 
-def _draw(name, spec, rng, n):
+class DrawCache:
+    """Samples drawn by :func:`propagate`, kept to be handed out again instead of drawn anew.
+
+    The samples of a :class:`Normal`, :class:`Uniform` or
+    :class:`TruncatedNormal` are fixed by its parameters, the number of
+    samples and the state of the random generator before the draw.  Given a
+    ``DrawCache``, :func:`propagate` looks each such input up by those three:
+    when it was drawn before, it takes the samples kept and sets the
+    generator to the state that drawing them left, so every later input
+    gets the draws it would have had.  Results are those of a propagation
+    without the cache, sample for sample; what changes is the time.  With a
+    fixed seed, propagations that differ in one input's distribution (a
+    slider moving one standard deviation) then draw only that input again.
+
+    Parameters
+    ----------
+    most : int
+        Draws kept, the most recently used; older ones are let go.
+    """
+
+    def __init__(self, most: int = 64):
+        self.most = v.integer(most, "most", 1)
+        self._kept = OrderedDict()  # (distribution, n, generator state) -> (samples, state after)
+
+    def __len__(self) -> int:
+        return len(self._kept)
+
+    def draw(self, spec, rng: np.random.Generator, n: int) -> np.ndarray:
+        """``spec.sample(rng, n)``, from the draws kept when it was drawn before."""
+        if type(spec) not in (Normal, Uniform, TruncatedNormal):  # parameters unknown here
+            return spec.sample(rng, n)
+        parameters = tuple((a.dtype.str, a.shape, a.tobytes())
+                           for a in map(np.asarray, spec._parameters()))
+        key = (type(spec), parameters, n, _state_key(rng.bit_generator.state))
+        kept = self._kept.get(key)
+        if kept is None:
+            samples = spec.sample(rng, n)
+            samples.flags.writeable = False  # handed out again: nobody may change it
+            self._kept[key] = (samples, rng.bit_generator.state)
+            if len(self._kept) > self.most:
+                self._kept.popitem(last=False)
+            return samples
+        self._kept.move_to_end(key)
+        samples, after = kept
+        rng.bit_generator.state = after
+        return samples
+
+
+def _state_key(state):
+    """A generator's ``bit_generator.state`` (nested dicts of numbers and names) as a hashable key."""
+    if isinstance(state, dict):
+        return tuple((name, _state_key(value)) for name, value in sorted(state.items()))
+    if isinstance(state, np.ndarray):
+        return state.dtype.str, state.shape, state.tobytes()
+    return state
+
+
+def _draw(name, spec, rng, n, draw_cache=None):
     if hasattr(spec, "sample") and callable(spec.sample):
-        values = np.asarray(spec.sample(rng, n), dtype=float)
+        sample = spec.sample if draw_cache is None else (lambda r, k: draw_cache.draw(spec, r, k))
+        values = np.asarray(sample(rng, n), dtype=float)
     elif hasattr(spec, "rvs") and hasattr(spec, "dist"):  # a frozen scipy.stats distribution
         values = np.asarray(spec.rvs(size=(n,) + np.shape(spec.mean()), random_state=rng),
                             dtype=float)
@@ -274,7 +342,7 @@ class PropagationResult:
         return self.percentile(tail), self.percentile(100.0 - tail)
 
 
-def propagate(function, n=10_000, seed=None, **distributions):
+def propagate(function, n=10_000, seed=None, draw_cache=None, **distributions):
     """Propagate input uncertainty through a vectorised function by Monte Carlo.
 
     Parameters
@@ -288,6 +356,10 @@ def propagate(function, n=10_000, seed=None, **distributions):
         Number of samples, at least 2.
     seed : int, numpy.random.Generator or None
         Seed of the random generator; the same seed gives the same samples.
+    draw_cache : DrawCache or None
+        Where samples drawn before are kept, to be taken again when an input
+        is drawn with the same distribution and generator state: the same
+        result, sooner.
     **distributions
         One keyword per argument of ``function``: an object with a
         ``sample(rng, n)`` method (:class:`Normal`, :class:`Uniform`,
@@ -322,10 +394,12 @@ def propagate(function, n=10_000, seed=None, **distributions):
         raise TypeError(f"function must be callable, got {type(function).__name__}")
     n = v.integer(n, "n", 2, "monte carlo samples")
     rng = v.generator(seed)
+    if draw_cache is not None:
+        v.instance(draw_cache, "draw_cache", DrawCache)
 
     inputs, sampled = {}, []
     for name, spec in distributions.items():
-        inputs[name], is_sampled = _draw(name, spec, rng, n)
+        inputs[name], is_sampled = _draw(name, spec, rng, n, draw_cache)
         if is_sampled:
             sampled.append(name)
 

@@ -16,16 +16,29 @@ def _lines(figure):
     return [line for ax in figure.axes for line in ax.get_lines()]
 
 
+def _assert_drawn_to_the_edge(line, time_s, values, unit):
+    """The line is the record from its start up to the first sample past the time axis."""
+    drawn = len(line.get_xdata())
+    right = line.axes.get_xlim()[1]  # [ms]
+    np.testing.assert_allclose(line.get_xdata(), time_s[:drawn] * 1e3)
+    np.testing.assert_allclose(line.get_ydata(), values[:drawn] * unit)
+    assert line.get_xdata()[-1] >= right > line.get_xdata()[-2]  # reaches the edge, no further
+
+
 def test_the_pulse_figure_follows_its_filter_class():
     slider_figure = page.pulse_figure()
     first = slider_figure.readout.value
     assert "CFC 60" in first
     history = page.history(60)
     crush = slider_figure.figure.axes[2].get_lines()[0]  # the bottom panel: crush
-    np.testing.assert_allclose(crush.get_ydata(), history.crush * 1e3)
+    _assert_drawn_to_the_edge(crush, history.time, history.crush, 1e3)
+    assert len(crush.get_xdata()) < len(history.time)  # the record runs on past the axis
     slider_figure.set(filter_class=4.0)
     assert "CFC 1000" in slider_figure.readout.value
-    np.testing.assert_allclose(crush.get_ydata(), page.history(1000).crush * 1e3)
+    fine = page.history(1000)
+    _assert_drawn_to_the_edge(crush, fine.time, fine.crush, 1e3)
+    deceleration = slider_figure.figure.axes[0].get_lines()[0]
+    _assert_drawn_to_the_edge(deceleration, fine.time, -fine.acceleration, 1.0 / 9.80665)
 
 
 def test_the_static_figures_draw_the_comparisons():

@@ -503,3 +503,25 @@ def test_docstring_examples():
     from crashmodel import reconstruction
     result = doctest.testmod(reconstruction)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_a_draw_cache_keeps_the_band_and_draws_only_the_input_moved():
+    car1, car2 = band_case()
+    options = ["crash3", "model", 0.2]
+    cache = cm.DrawCache()
+    spreads = [dict(relative_std_A=0.1, relative_std_B=0.1, std_crush=0.01, std_mass=30.0),
+               dict(relative_std_A=0.1, relative_std_B=0.1, std_crush=0.01, std_mass=50.0),
+               dict(relative_std_A=0.2, relative_std_B=0.1, std_crush=0.01, std_mass=50.0),
+               dict(relative_std_A=0.2, relative_std_B=0.1, std_crush=0.01),
+               dict(relative_std_A=0.1, relative_std_B=0.1, std_crush=0.01, std_mass=30.0)]
+    sizes = []
+    for spread in spreads:
+        plain = cm.propagate_damage_analysis(car1, car2, options, n=1000, seed=11, **spread)
+        cached = cm.propagate_damage_analysis(car1, car2, options, n=1000, seed=11,
+                                              draw_cache=cache, **spread)
+        np.testing.assert_array_equal(cached.samples, plain.samples)
+        sizes.append(len(cache))
+    # 8 inputs (crush, A, B, mass of two cars); a new mass spread draws the two masses, a new
+    # A spread the two A; without a mass spread the masses draw nothing and the crush of car 2
+    # comes earlier in the stream (new draws for it and for A2, B2); the last is the first
+    assert sizes == [8, 10, 12, 15, 15]

@@ -269,3 +269,69 @@ def test_bad_percentiles_and_levels():
         r.percentile(101.0)
     with pytest.raises(ValueError, match="level must"):
         r.interval(1.0)
+
+
+# ----------------------------------------------------------------------
+# DrawCache: the same samples, drawn once
+
+def _inputs(std_A, std_mass=60.0):
+    return dict(crush=cm.TruncatedNormal(PROFILE, 0.02, low=0.0), A=cm.Normal(A, std_A),
+                B=cm.TruncatedNormal(B, 0.1 * B, low=0.0), mass=cm.Uniform(MASS - std_mass,
+                                                                            MASS + std_mass))
+
+
+@pytest.mark.parametrize("seed", [7, "generator"])
+def test_a_draw_cache_changes_no_sample(seed):
+    cache = cm.DrawCache()
+    for std_A in (5e3, 8e3, 5e3, 8e3, 2e3):
+        plain_rng = np.random.default_rng(7) if seed == "generator" else 7
+        cached_rng = np.random.default_rng(7) if seed == "generator" else 7
+        plain = cm.propagate(barrier_speed, n=2000, seed=plain_rng, **_inputs(std_A))
+        cached = cm.propagate(barrier_speed, n=2000, seed=cached_rng, draw_cache=cache,
+                              **_inputs(std_A))
+        np.testing.assert_array_equal(cached.samples, plain.samples)
+        for name in ("crush", "A", "B", "mass"):
+            np.testing.assert_array_equal(cached.inputs[name], plain.inputs[name])
+        if seed == "generator":  # the generator is left where drawing would leave it
+            assert cached_rng.random() == plain_rng.random()
+
+
+def test_a_draw_cache_draws_only_what_changed():
+    cache = cm.DrawCache()
+    first = cm.propagate(barrier_speed, n=500, seed=3, draw_cache=cache, **_inputs(5e3))
+    assert len(cache) == 4  # one draw an input
+    again = cm.propagate(barrier_speed, n=500, seed=3, draw_cache=cache, **_inputs(5e3))
+    assert len(cache) == 4
+    assert again.inputs["crush"] is first.inputs["crush"]  # handed out again, not drawn
+    cm.propagate(barrier_speed, n=500, seed=3, draw_cache=cache, **_inputs(6e3))
+    assert len(cache) == 5  # A alone was drawn again: the inputs after it kept their draws
+    cm.propagate(barrier_speed, n=500, seed=4, draw_cache=cache, **_inputs(6e3))
+    assert len(cache) == 9  # another seed: other draws for every input
+    with pytest.raises(ValueError, match="read-only"):
+        first.inputs["crush"][0, 0] = 1.0  # a kept draw cannot be changed under the next call
+
+
+def test_a_draw_cache_without_a_seed_still_draws_anew():
+    cache = cm.DrawCache()
+    one = cm.propagate(barrier_speed, n=200, draw_cache=cache, **_inputs(5e3))
+    two = cm.propagate(barrier_speed, n=200, draw_cache=cache, **_inputs(5e3))
+    assert not np.array_equal(one.samples, two.samples)
+
+
+def test_a_draw_cache_keeps_the_newest_draws_and_passes_others_through():
+    cache = cm.DrawCache(most=2)
+    for std_A in (1e3, 2e3, 3e3):
+        cm.propagate(lambda A: A, n=50, seed=1, draw_cache=cache, A=cm.Normal(A, std_A))
+    assert len(cache) == 2
+    frozen = stats.norm(A, 1e3)  # a scipy distribution: drawn every time, never kept
+    plain = cm.propagate(lambda A: A, n=50, seed=1, A=frozen)
+    cached = cm.propagate(lambda A: A, n=50, seed=1, draw_cache=cache, A=frozen)
+    np.testing.assert_array_equal(cached.samples, plain.samples)
+    assert len(cache) == 2
+
+
+def test_bad_draw_caches():
+    with pytest.raises(TypeError, match="^draw_cache must be a DrawCache, got dict$"):
+        cm.propagate(lambda A: A, n=50, seed=1, draw_cache={}, A=cm.Normal(A, 1.0))
+    with pytest.raises(ValueError, match="most must be an integer of at least 1, got 0"):
+        cm.DrawCache(most=0)

@@ -17,7 +17,7 @@ def _label_bars(bars, labels, values, text_format):
     """Set the bars' heights to ``values`` and write each value above its bar."""
     for bar, label, value in zip(bars, labels, values):
         bar.set_height(value)
-        label.xy = (bar.get_x() + bar.get_width() / 2, value)
+        label.set_position((bar.get_x() + bar.get_width() / 2, value))
         label.set_text(format(value, text_format))
 
 
@@ -49,8 +49,8 @@ def collinear_bars(mass1=None, mass2=None, stiffness1_kN_per_m=None, stiffness2_
     cars = ["car 1", "car 2"]
     colours = [style.CLASS_COLOURS[2], style.CLASS_COLOURS[1]]
     dv_bars = left.bar([0, 1], [0.0, 0.0], width=0.6, color=colours)
-    dv_labels = [left.annotate("", (k, 0), textcoords="offset points", xytext=(0, 3),
-                               ha="center", fontsize=style.SMALL_PT) for k in range(2)]
+    dv_labels = [style.point_label(left, 0, 3, ha="center", fontsize=style.SMALL_PT)
+                 for _ in range(2)]
     left.set_xticks([0, 1], cars)
     left.set_xlim(-0.6, 1.6)
     left.set_ylabel("speed change |Δv| [km/h]")
@@ -62,9 +62,8 @@ def collinear_bars(mass1=None, mass2=None, stiffness1_kN_per_m=None, stiffness2_
         crush_bars[key] = right.bar(np.array([0, 1]) + offset, [0.0, 0.0], width=0.38,
                                     color=colour, edgecolor=style.LOADING, linewidth=0.8,
                                     label=name)
-        crush_labels[key] = [right.annotate("", (k + offset, 0), textcoords="offset points",
-                                            xytext=(0, 3), ha="center", fontsize=style.SMALL_PT)
-                             for k in range(2)]
+        crush_labels[key] = [style.point_label(right, 0, 3, ha="center",
+                                               fontsize=style.SMALL_PT) for _ in range(2)]
     right.set_xticks([0, 1], cars)
     right.set_xlim(-0.6, 1.6)
     right.set_ylabel("crush [mm]")

@@ -51,8 +51,8 @@ def profile_editor(profile_mm=None, damage_width=None):
                          label="crush profile, straight between the points")
     (uniform,) = ax.plot([], [], color=style.MUTED, linewidth=1.2, linestyle="--",
                          label="average depth over the damage width")
-    labels = [ax.annotate(f"C{k + 1}", (0, 0), textcoords="offset points", xytext=(0, 7),
-                          ha="center", fontsize=style.SMALL_PT) for k in range(n)]
+    labels = [style.point_label(ax, 0, 7, f"C{k + 1}", ha="center", fontsize=style.SMALL_PT)
+              for k in range(n)]
     ax.annotate("", xy=(car["width"] / 2, 0.0), xytext=(car["width"] / 2, -70.0),
                 arrowprops=dict(arrowstyle="-|>", color="black", linewidth=1.2))
     ax.text(car["width"] / 2 + 0.03, -45.0, "impact", fontsize=style.SMALL_PT, va="center")
@@ -70,7 +70,7 @@ def profile_editor(profile_mm=None, damage_width=None):
         crushed.set_xy(np.column_stack([np.r_[0.0, x, damage_width],
                                         np.r_[0.0, crush_mm, 0.0]]))
         for label, xk, ck in zip(labels, x, crush_mm):
-            label.xy = (xk, ck)
+            label.set_position((xk, ck))
         summary = profile_summary(mm_to_m(crush_mm), damage_width, car["A"], car["B"],
                                   car["mass"])
         average_mm = m_to_mm(summary.average_depth)

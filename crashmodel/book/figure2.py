@@ -46,8 +46,7 @@ def figure2_force_model(mass=None, stiffness_kN_per_m=None, limit_speed_kmh=None
     (unloading,) = ax.plot([], [], color=style.PRESENT, linewidth=2.2,
                            label="unloading F = K(δ − δr)")
     (points,) = ax.plot([], [], "o", color="black", markersize=5)
-    labels = [ax.annotate("", (0, 0), textcoords="offset points", xytext=(6, 4), fontsize=style.SMALL_PT)
-              for _ in range(3)]
+    labels = [style.point_label(ax, 6, 4, fontsize=style.SMALL_PT) for _ in range(3)]
     ax.set_xlabel("crush δ [mm]")
     ax.set_ylabel("force F [kN]")
     style.grid(ax)
@@ -70,7 +69,7 @@ def figure2_force_model(mass=None, stiffness_kN_per_m=None, limit_speed_kmh=None
                  (residual_mm, 0.0, "δr")]
         points.set_data([m[0] for m in marks], [m[1] for m in marks])
         for label, (x, y, text) in zip(labels, marks):
-            label.xy = (x, y)
+            label.set_position((x, y))
             label.set_text(text)
         style.follow_limit(ax, "x", peak_mm)
         style.follow_limit(ax, "y", peak_kN, 1.1)

@@ -94,11 +94,14 @@ def pulse_figure(filter_class=1):
     def update(filter_class):
         cfc = CFC_CLASSES[int(round(filter_class)) - 1]
         h = history(cfc)
-        time_ms = s_to_ms(h.time)
-        deceleration.set_data(time_ms, -ms2_to_g(h.acceleration))
-        barrier.set_data(time_ms, ms2_to_g(h.barrier_force / h.mass))
-        speed.set_data(time_ms, ms_to_kmh(h.velocity))
-        crush.set_data(time_ms, m_to_mm(h.crush))
+        # the samples up to the first one past the time axis: the rest of the record
+        # (a third of it) lies outside the figure, and drawing it is most of a move
+        shown = slice(0, int(np.searchsorted(s_to_ms(h.time), TIME_SHOWN_MS)) + 1)
+        time_ms = s_to_ms(h.time[shown])
+        deceleration.set_data(time_ms, -ms2_to_g(h.acceleration[shown]))
+        barrier.set_data(time_ms, ms2_to_g(h.barrier_force[shown] / h.mass))
+        speed.set_data(time_ms, ms_to_kmh(h.velocity[shown]))
+        crush.set_data(time_ms, m_to_mm(h.crush[shown]))
         for k, mark in enumerate(marks):
             at = s_to_ms(h.maximal_crush_time if k % 2 == 0 else h.separation_time)
             mark.set_xdata([at, at])

@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 
 from .. import reconstruction as rc
+from ..uncertainty import DrawCache
 from ..units import (J_to_kJ, N_per_m2_to_lb_per_in2, N_per_m_to_lb_per_in, N_to_kN, kg_to_lb,
                      lb_per_in2_to_N_per_m2, lb_per_in_to_N_per_m, m_to_mm, mm_to_m, ms_to_kmh)
 from . import style
@@ -174,6 +175,9 @@ def delta_v_bands(vehicle1=None, vehicle2=None, fixed_restitution=rc.ILLUSTRATIV
     ax.plot([], [], color="black", linewidth=1.4, label="5th to 95th percentile")
     ax.legend(loc="upper left", fontsize=style.SMALL_PT, frameon=False)
     cache = {}  # the bands already drawn: (standard deviations, restitution choice) -> km/h
+    # the samples of each input at the standard deviations of the last moves: a move of one
+    # slider draws that input again, not all of them (the same samples as without it)
+    draws = DrawCache()
     # each restitution choice analysed once: CRASH3's and the model's never change
     analysis = lru_cache(maxsize=None)(rc.damage_analysis)
 
@@ -186,8 +190,9 @@ def delta_v_bands(vehicle1=None, vehicle2=None, fixed_restitution=rc.ILLUSTRATIV
         if missing:  # one draw for all the choices still missing
             band = rc.propagate_damage_analysis(vehicle1, vehicle2, missing,
                                                 n=rc.ILLUSTRATIVE_SAMPLES,
-                                                seed=rc.ILLUSTRATIVE_SEED, **spread)
-            low, high = ms_to_kmh(band.p5), ms_to_kmh(band.p95)
+                                                seed=rc.ILLUSTRATIVE_SEED,
+                                                draw_cache=draws, **spread)
+            low, high = ms_to_kmh(band.percentile([5.0, 95.0]))  # one pass for both
             for k, choice in enumerate(missing):
                 cache[(key, choice)] = (low[k], high[k])
         return {label: cache[(key, choice)] for label, choice in choices(fixed).items()}

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.transforms import offset_copy
 
 from ..linear_model import LinearCrushModel
 from ..units import kmh_to_ms, kN_per_m_to_N_per_m, m_to_mm, N_to_kN
@@ -17,7 +18,7 @@ from .sliders import Slider
 __all__ = [
     "LOADING", "PRESENT", "SMAC", "MCHENRY", "ABSORBED", "RETURNED", "GRID", "MUTED",
     "CLASS_COLOURS", "CONVENTION_COLOURS", "CONVENTION_LABELS",
-    "figure", "grid", "nice_limit", "follow_limit", "unloading_line",
+    "figure", "grid", "point_label", "nice_limit", "follow_limit", "unloading_line",
     "mass_slider", "stiffness_slider", "limit_speed_slider", "impact_speed_slider",
     "car_from_sliders",
 ]
@@ -88,6 +89,22 @@ def nice_limit(value: float) -> float:
         if step * magnitude >= value:
             return step * magnitude
     return 10 * magnitude  # pragma: no cover
+
+
+def point_label(ax, dx_points: float, dy_points: float, text: str = "", **text_kwargs):
+    """A text ``(dx, dy)`` points from a data point of ``ax``; move it with ``set_position((x, y))``.
+
+    It looks like ``ax.annotate(text, (x, y), textcoords="offset points",
+    xytext=(dx, dy))`` and is drawn at the same pixels, but as a plain
+    matplotlib ``Text`` in an offset data transform.  An annotation works out
+    at every draw where it points and whether that lies in the Axes, which
+    costs about as much again as drawing its text (0.1-0.2 ms a label, each
+    slider move).  Unlike an annotation the text is drawn wherever the point
+    lies; every label of the book lies inside its Axes.
+    """
+    transform = offset_copy(ax.transData, fig=ax.figure, x=dx_points, y=dy_points,
+                            units="points")
+    return ax.text(0.0, 0.0, text, transform=transform, **text_kwargs)
 
 
 def follow_limit(ax, axis: str, value: float, headroom: float = 1.0) -> None:
