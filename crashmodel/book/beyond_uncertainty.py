@@ -6,7 +6,7 @@ import numpy as np
 
 from .. import paper
 from ..crash3_energy import profile_barrier_speed
-from ..uncertainty import propagate
+from ..uncertainty import DrawCache, propagate
 from ..units import mm_to_m, ms_to_kmh
 from . import style
 from .sliders import Slider, SliderFigure
@@ -64,12 +64,15 @@ def uncertainty_histogram(std_A_percent=10.0, std_B_percent=10.0, std_crush_mm=2
     ax.set_ylabel("samples per 0.5 km/h bin [%]")
     style.grid(ax)
     ax.legend(loc="upper right", fontsize=style.SMALL_PT, frameon=False)
+    # the samples of each input at the standard deviations of the last moves: a move of one
+    # slider draws that input again, not all of them (the same samples as without it)
+    draws = DrawCache()
 
     def update(std_A_percent, std_B_percent, std_crush_mm, std_mass_kg):
         inputs = inputs_from_sliders(std_A_percent, std_B_percent, std_crush_mm, std_mass_kg,
                                      car)
         result = propagate(profile_barrier_speed, n=paper.UNCERTAINTY_SAMPLES,
-                           seed=paper.UNCERTAINTY_SEED, **inputs)
+                           seed=paper.UNCERTAINTY_SEED, draw_cache=draws, **inputs)
         counts, _ = np.histogram(ms_to_kmh(result.samples), bins=edges)
         share = 100.0 * counts / result.n
         histogram.set_data(share)  # one artist each: fast to redraw
