@@ -12,7 +12,7 @@ from PIL import Image
 
 from _drawing import drawn_whole
 
-from crashmodel.book import SLIDER_FIGURES, sliders
+from crashmodel.book import SLIDER_FIGURES, sliders, style
 from crashmodel.book.sliders import Slider, SliderFigure
 
 
@@ -345,3 +345,124 @@ def test_glyph_recorder_passes_every_other_call_to_the_renderer():
     core = sliders.RendererAgg(20, 10, 100)._renderer
     recorder = sliders._GlyphRecorder(core)
     assert recorder.clear == core.clear and recorder.copy_from_bbox == core.copy_from_bbox
+
+
+# ----------------------------------------------------------------------
+# pictures kept by slider values and axis ranges
+
+def _following_figure():
+    """A line whose y range follows it in coarse steps (``style.follow_limit``), so that the
+    same value can be shown at two ranges, depending on the moves before."""
+    figure = Figure(figsize=(3, 2), dpi=60)
+    ax = figure.add_subplot()
+    ax.set_ylim(0, 2)
+    ax.set_title("kept")
+    (line,) = ax.plot([], [], color="red")
+    x = np.linspace(0, 1, 30)
+
+    def update(slope):
+        line.set_data(x, slope * x)
+        style.follow_limit(ax, "y", slope)
+        return f"slope {slope:.1f}"
+
+    specs = {"slope": Slider("slope [-]", 0.1, 9.0, 0.1, 1.0)}
+    return SliderFigure(figure, specs, update, animated=[line])
+
+
+def _drawn_now(figure) -> bytes:
+    """The figure drawn now, by the class's own drawing (not the counting stand-in)."""
+    return SliderFigure.render_png(figure)
+
+
+def _shown_and_drawn(figure, monkeypatch):
+    """The pictures sent (PNG bytes) and the drawings made for them, from now on."""
+    shown, drawn = [], []
+    monkeypatch.setattr(sliders, "get_ipython", lambda: object())
+    figure.image.observe(lambda change: shown.append(_png_of(bytes(change["new"]))),
+                         names="value")
+    monkeypatch.setattr(figure, "render_png", lambda: drawn.append(1) or _drawn_now(figure))
+    return shown, drawn
+
+
+def test_a_move_back_sends_the_picture_kept_without_drawing_it(monkeypatch):
+    figure = _following_figure()
+    shown, drawn = _shown_and_drawn(figure, monkeypatch)
+    figure.set(slope=1.1)
+    figure.set(slope=1.0)  # one step and back, as with an arrow key
+    figure.set(slope=1.1)
+    assert len(shown) == 3 and len(drawn) == 2
+    assert shown[2] == shown[0] != shown[1]
+    assert figure.readout.value == "slope 1.1"
+    fresh = _following_figure()
+    fresh.set(slope=1.1)
+    assert shown[2] == fresh.render_png()  # the very bytes a new figure draws
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_every_picture_shown_is_the_figure_as_it_is(monkeypatch, seed):
+    """Moves back and forth and across axis ranges: each picture sent, kept or drawn, is
+    exactly the figure drawn at that moment."""
+    figure = _following_figure()
+    shown, drawn = _shown_and_drawn(figure, monkeypatch)
+    values = np.random.default_rng(seed).choice([0.5, 0.6, 1.5, 1.9, 3.0, 3.8, 7.5, 8.9],
+                                                size=60)
+    tops = set()
+    for value in values:
+        before = len(shown)
+        figure.set(slope=float(value))
+        tops.add(figure.figure.axes[0].get_ylim()[1])
+        if len(shown) > before:  # the same value twice sends nothing
+            assert shown[-1] == _drawn_now(figure), value
+    assert len(drawn) < len(shown) - 10  # many were kept
+    assert len(tops) >= 3  # and the walk crossed axis ranges
+
+
+@pytest.mark.parametrize("change", ["the moving line", "a static title"])
+def test_a_change_outside_the_sliders_is_drawn_not_taken_from_the_kept(monkeypatch, change):
+    figure = _following_figure()
+    shown, drawn = _shown_and_drawn(figure, monkeypatch)
+    figure.set(slope=1.1)
+    figure.set(slope=1.0)
+    if change == "the moving line":
+        figure.animated[0].set_color("blue")  # as a reader may in a cell
+    else:
+        figure.figure.axes[0].set_title("changed in a cell")
+    figure.set(slope=1.1)
+    assert len(drawn) == 3 and shown[2] != shown[0]
+    assert shown[2] == _drawn_now(figure)
+    figure.set(slope=1.0)  # the picture kept before the change is gone too
+    assert len(drawn) == 4 and shown[3] == _drawn_now(figure) != shown[1]
+
+
+def test_pictures_kept_are_those_of_the_last_moves(monkeypatch):
+    figure = _following_figure()
+    shown, drawn = _shown_and_drawn(figure, monkeypatch)
+    values = [round(0.1 * k, 1) for k in range(5, 5 + sliders.PICTURES_KEPT + 3)]
+    for value in values:
+        figure.set(slope=value)
+    assert len(figure._pictures) == sliders.PICTURES_KEPT
+    figure.set(slope=values[-sliders.PICTURES_KEPT])  # the oldest kept: not drawn again
+    assert len(drawn) == len(values)
+    figure.set(slope=values[0])  # let go: drawn again
+    assert len(drawn) == len(values) + 1
+
+
+@pytest.mark.parametrize("name", sorted(SLIDER_FIGURES))
+def test_every_book_figure_sets_its_artists_from_the_values_alone(monkeypatch, name):
+    """What the kept pictures rest on: in each figure of the book, a picture sent again for
+    values and ranges shown before is exactly the figure drawn then (each slider one step
+    and back, then to its ends and back to the start)."""
+    figure = SLIDER_FIGURES[name]()
+    shown, drawn = _shown_and_drawn(figure, monkeypatch)
+    moves = []
+    for key, spec in figure.specs.items():
+        start = figure.sliders[key].value
+        step = spec.step if start + spec.step <= spec.maximum else -spec.step
+        moves += [(key, start + step), (key, start), (key, spec.maximum), (key, start),
+                  (key, spec.minimum), (key, start)]
+    for key, value in moves:
+        before = len(shown)
+        figure.set(**{key: value})
+        if len(shown) > before:
+            assert shown[-1] == _drawn_now(figure), (key, value)
+    assert len(drawn) < len(shown)

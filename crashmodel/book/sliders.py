@@ -50,6 +50,9 @@ BACKGROUNDS_KEPT = 12
 # texts whose glyphs a slider figure's renderer keeps (a few hundred bytes each): the
 # tick labels, legend and annotations of a figure at a dozen axis ranges
 TEXTS_KEPT = 1024
+# pictures a slider figure keeps, as sent (data URLs of 30-150 kB): those of the last moves,
+# so that a move back to values and axis ranges shown before sends its picture undrawn
+PICTURES_KEPT = 32
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
@@ -271,7 +274,14 @@ class SliderFigure:
     -----
     Whatever the path, the PNG a move produces is the whole figure at the
     sliders' values: the static parts come from the cached picture, drawn by
-    the same Agg renderer.  It is shown by ``image``, an
+    the same Agg renderer.  The pictures of the last ``PICTURES_KEPT`` moves
+    are kept by the sliders' values and the axis ranges: ``update`` sets the
+    artists from the values alone, so a move back to values and ranges shown
+    before (an arrow key one step and back) sends the picture kept, the same
+    bytes a new drawing gives, without drawing it.  A change made to the
+    figure outside the sliders (an artist restyled, a range set in a cell)
+    marks it stale in matplotlib: the next move then lets go of every
+    picture kept and draws afresh.  It is shown by ``image``, an
     ``ipywidgets.Image`` at the figure's own pixel size, drawn at most
     ``MAX_WIDTH_PX`` wide and narrower on a narrow screen.  In it each text
     sits on the whole pixel nearest to where matplotlib 3.11 would put it
@@ -291,6 +301,7 @@ class SliderFigure:
         self._blank = self._blank_pixels = None  # the figure without its Axes
         self._figure_boxes = []  # where the figure's own artists (not its Axes) lie
         self._composable = len(figure.axes) > 1  # False once Axes are found to overlap
+        self._pictures = OrderedDict()  # (slider values, axis ranges) -> data URL sent
         self.specs = dict(sliders)
         self.sliders = {name: spec.widget() for name, spec in self.specs.items()}
         self._update = update
@@ -311,13 +322,37 @@ class SliderFigure:
 
     def redraw(self) -> None:
         """Move the artists to the sliders' values and show the figure again."""
+        self._check_unchanged()
         self.readout.value = self._update(**self.values)
+        self._settled()
         self._show()
+
+    def _check_unchanged(self) -> None:
+        """Let go of every picture kept if the figure was changed outside the sliders
+        (matplotlib marks a changed artist, and the figure above it, stale)."""
+        if self.figure.stale or any(artist.stale for artist in self.animated):
+            self._pictures.clear()
+            self._backgrounds.clear()
+            self._pieces.clear()
+            self._blank = self._blank_pixels = None
+
+    def _settled(self) -> None:
+        """The figure as it is now is the one the kept pictures show: not stale."""
+        for artist in (self.figure, *self.animated):
+            artist.stale = False
 
     def _show(self) -> None:
         if get_ipython() is None:  # no notebook to show it in (a script or a test)
             return
-        self.image.value = png_data_url(self.render_png())  # one widget message
+        key = (tuple(self.values.values()),
+               tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.figure.axes))
+        url = self._pictures.get(key)
+        if url is None:
+            url = png_data_url(self.render_png())
+            _keep(self._pictures, key, url, PICTURES_KEPT)
+        else:
+            self._pictures.move_to_end(key)
+        self.image.value = url  # one widget message
         if self.image not in self.panel.children:  # the first move: the panel shows it from now on
             self.panel.children = (*self.panel.children, self.image)
 
@@ -339,9 +374,11 @@ class SliderFigure:
         The figures have fixed margins, so no tight bounding box (and no
         second draw) is needed.
         """
+        self._check_unchanged()
         canvas = self.figure.canvas
         if not self.animated:
             canvas.draw()
+            self._settled()
             return encode_png(np.asarray(canvas.buffer_rgba()))
         key = tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.figure.axes)
         if key in self._backgrounds:
@@ -354,6 +391,7 @@ class SliderFigure:
         canvas.restore_region(self._backgrounds[key])
         for artist in self.animated:
             artist.axes.draw_artist(artist)
+        self._settled()
         return encode_png(np.asarray(canvas.buffer_rgba()))
 
     def _compose(self, key) -> bool:
