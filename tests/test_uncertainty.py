@@ -335,3 +335,32 @@ def test_bad_draw_caches():
         cm.propagate(lambda A: A, n=50, seed=1, draw_cache={}, A=cm.Normal(A, 1.0))
     with pytest.raises(ValueError, match="most must be an integer of at least 1, got 0"):
         cm.DrawCache(most=0)
+
+
+class _Doubling:
+    """A distribution of a reader's own: the cache cannot know what its samples depend on."""
+
+    def sample(self, rng, n):
+        return 2.0 * rng.random(n)
+
+
+def test_a_draw_cache_draws_a_readers_own_distribution_every_time():
+    cache = cm.DrawCache()
+    plain = cm.propagate(lambda x: x, n=50, seed=2, x=_Doubling())
+    cached = cm.propagate(lambda x: x, n=50, seed=2, draw_cache=cache, x=_Doubling())
+    np.testing.assert_array_equal(cached.samples, plain.samples)
+    assert len(cache) == 0
+
+
+def test_a_draw_cache_knows_the_state_of_any_numpy_generator():
+    cache = cm.DrawCache()
+    runs, after = [], []
+    for _ in range(2):  # the Mersenne Twister's state holds an array of 624 words
+        rng = np.random.Generator(np.random.MT19937(5))
+        runs.append(cm.propagate(lambda A: A, n=50, seed=rng, draw_cache=cache,
+                                 A=cm.Normal(A, 1e3)))
+        after.append(rng.random())  # where the propagation left the generator
+    assert len(cache) == 1 and runs[1].inputs["A"] is runs[0].inputs["A"]
+    fresh = np.random.Generator(np.random.MT19937(5))
+    fresh.normal(size=50)
+    assert after[0] == after[1] == fresh.random()
