@@ -441,22 +441,25 @@ def _damage_analyses(vehicle1, vehicle2, options):
                 model_e = model_impact(vehicle1, vehicle2).restitution
             e = model_e
         impulse = (1.0 + e) * mu * closing
-
-        def pair(first, second):
-            return np.stack([np.broadcast_to(first, shape), np.broadcast_to(second, shape)])
-
-        def common(x):
-            return float(x) if shape == () else np.broadcast_to(x, shape).copy()
-
         results.append(DamageAnalysis(
-            crush_energy=pair(energy1, energy2), absorbed_energy=common(absorbed),
-            reduced_mass=common(mu), closing_speed=common(closing), restitution=common(e),
-            delta_v=pair(impulse / m1, impulse / m2),
-            equivalent_barrier_speed=pair(speed1, speed2),
-            peak_force=pair(force1, force2), force_ratio=common(force1 / force2),
+            crush_energy=_pair(energy1, energy2, shape), absorbed_energy=_common(absorbed, shape),
+            reduced_mass=_common(mu, shape), closing_speed=_common(closing, shape),
+            restitution=_common(e, shape), delta_v=_pair(impulse / m1, impulse / m2, shape),
+            equivalent_barrier_speed=_pair(speed1, speed2, shape),
+            peak_force=_pair(force1, force2, shape), force_ratio=_common(force1 / force2, shape),
             restitution_choice=choice,
         ))
     return results
+
+
+def _pair(first, second, shape):
+    """Car 1's and car 2's values along a leading axis of length 2, each at ``shape``."""
+    return np.stack([np.broadcast_to(first, shape), np.broadcast_to(second, shape)])
+
+
+def _common(value, shape):
+    """A value common to both cars: a float for one pair of cars, else an array of ``shape``."""
+    return float(value) if shape == () else np.broadcast_to(value, shape).copy()
 
 
 _VEHICLE_PARAMETERS = ("mass", "A", "B", "crush", "damage_width", "pdof")

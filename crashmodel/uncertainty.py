@@ -41,6 +41,7 @@ import numpy as np
 from scipy import special, stats
 
 from . import _validation as v
+from ._kept import keep
 
 __all__ = ["Normal", "Uniform", "TruncatedNormal", "PropagationResult", "DrawCache", "propagate",
            "uncertain_profile_inputs"]
@@ -215,9 +216,7 @@ class DrawCache:
         if kept is None:
             samples = spec.sample(rng, n)
             samples.flags.writeable = False  # handed out again: nobody may change it
-            self._kept[key] = (samples, rng.bit_generator.state)
-            if len(self._kept) > self.most:
-                self._kept.popitem(last=False)
+            keep(self._kept, key, (samples, rng.bit_generator.state), self.most)
             return samples
         self._kept.move_to_end(key)
         samples, after = kept
@@ -236,8 +235,8 @@ def _state_key(state):
 
 def _draw(name, spec, rng, n, draw_cache=None):
     if hasattr(spec, "sample") and callable(spec.sample):
-        sample = spec.sample if draw_cache is None else (lambda r, k: draw_cache.draw(spec, r, k))
-        values = np.asarray(sample(rng, n), dtype=float)
+        drawn = spec.sample(rng, n) if draw_cache is None else draw_cache.draw(spec, rng, n)
+        values = np.asarray(drawn, dtype=float)
     elif hasattr(spec, "rvs") and hasattr(spec, "dist"):  # a frozen scipy.stats distribution
         values = np.asarray(spec.rvs(size=(n,) + np.shape(spec.mean()), random_state=rng),
                             dtype=float)

@@ -96,8 +96,9 @@ def pulse_figure(filter_class=1):
         h = history(cfc)
         # the samples up to the first one past the time axis: the rest of the record
         # (a third of it) lies outside the figure, and drawing it is most of a move
-        shown = slice(0, int(np.searchsorted(s_to_ms(h.time), TIME_SHOWN_MS)) + 1)
-        time_ms = s_to_ms(h.time[shown])
+        time_ms = s_to_ms(h.time)
+        shown = slice(0, int(np.searchsorted(time_ms, TIME_SHOWN_MS)) + 1)
+        time_ms = time_ms[shown]
         deceleration.set_data(time_ms, -ms2_to_g(h.acceleration[shown]))
         barrier.set_data(time_ms, ms2_to_g(h.barrier_force[shown] / h.mass))
         speed.set_data(time_ms, ms_to_kmh(h.velocity[shown]))

@@ -41,6 +41,8 @@ from matplotlib.figure import Figure
 from matplotlib.transforms import Bbox
 from traitlets import CFloat
 
+from .._kept import keep
+
 __all__ = ["Slider", "SliderFigure", "encode_png", "png_data_url"]
 
 MAX_WIDTH_PX = 660  # widest live figure in a notebook or on a book page [px]
@@ -108,13 +110,6 @@ def png_data_url(png: bytes) -> bytes:
     return b"data:image/png;base64," + base64.b64encode(png)
 
 
-def _keep(kept: OrderedDict, key, value, most: int) -> None:
-    """Keep ``value`` under ``key`` as the newest entry, letting go of the oldest past ``most``."""
-    kept[key] = value
-    if len(kept) > most:
-        kept.popitem(last=False)  # the one shown longest ago
-
-
 def _pixel_box(extent) -> tuple:
     """A display-space Bbox as whole pixels (left, bottom, right, top), outward."""
     return (math.floor(extent.x0), math.floor(extent.y0), math.ceil(extent.x1),
@@ -180,7 +175,7 @@ class _GlyphKeepingRenderer(RendererAgg):
                 super().draw_text(gc, x0, y0, s, prop, angle, ismath, mtext)
             finally:
                 self._renderer = core
-            _keep(self._texts, key, [(image, gx - x0, gy - y0, a)
+            keep(self._texts, key, [(image, gx - x0, gy - y0, a)
                                      for image, gx, gy, a in recorder.glyphs], TEXTS_KEPT)
             return
         self._texts.move_to_end(key)
@@ -344,12 +339,11 @@ class SliderFigure:
     def _show(self) -> None:
         if get_ipython() is None:  # no notebook to show it in (a script or a test)
             return
-        key = (tuple(self.values.values()),
-               tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.figure.axes))
+        key = (tuple(self.values.values()), self._ranges())
         url = self._pictures.get(key)
         if url is None:
             url = png_data_url(self.render_png())
-            _keep(self._pictures, key, url, PICTURES_KEPT)
+            keep(self._pictures, key, url, PICTURES_KEPT)
         else:
             self._pictures.move_to_end(key)
         self.image.value = url  # one widget message
@@ -380,19 +374,23 @@ class SliderFigure:
             canvas.draw()
             self._settled()
             return encode_png(np.asarray(canvas.buffer_rgba()))
-        key = tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.figure.axes)
+        key = self._ranges()
         if key in self._backgrounds:
             self._backgrounds.move_to_end(key)
         else:
             if not self._compose(key):
                 canvas.draw()  # everything but the animated artists
-            _keep(self._backgrounds, key, canvas.copy_from_bbox(self.figure.bbox),
+            keep(self._backgrounds, key, canvas.copy_from_bbox(self.figure.bbox),
                   BACKGROUNDS_KEPT)
         canvas.restore_region(self._backgrounds[key])
         for artist in self.animated:
             artist.axes.draw_artist(artist)
         self._settled()
         return encode_png(np.asarray(canvas.buffer_rgba()))
+
+    def _ranges(self) -> tuple:
+        """Every Axes' x and y ranges: what the static artists' picture depends on."""
+        return tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.figure.axes)
 
     def _compose(self, key) -> bool:
         """Put the static artists at axis ranges ``key`` on the canvas, one Axes at a time.
@@ -430,7 +428,7 @@ class SliderFigure:
                 canvas.restore_region(self._blank)
                 ax.apply_aspect()
                 ax.draw(renderer)  # its static artists: Axes.draw leaves out the animated
-                _keep(self._pieces, (index, ranges), self._piece_drawn(canvas),
+                keep(self._pieces, (index, ranges), self._piece_drawn(canvas),
                       BACKGROUNDS_KEPT * len(figure.axes))
             else:
                 self._pieces.move_to_end((index, ranges))
