@@ -501,15 +501,21 @@ def _open_notebook(playwright, browser_url: str, base: str, token: str, notebook
 
 
 def run_notebook(playwright, browser_url: str, base: str, token: str, row: str, keys: int,
-                 drags: int, bursts: int, rng: np.random.Generator) -> NotebookResult:
+                 drags: int, bursts: int, rng: np.random.Generator,
+                 own_figures: bool = True) -> NotebookResult:
+    """Time one notebook's moves.  ``own_figures=False`` for another checkout: when its
+    figure at the start values is not this checkout's picture (an earlier design), its
+    pictures are not compared (noted); the sliders' values still are."""
     notebook, _, variable, index = NOTEBOOKS[row]
     # the same figure in this process, taken through the same moves: some figures' axes
     # follow their data with hysteresis, so the expected picture depends on the path
     mirror = build(row)
     names = list(mirror.specs)
     result = NotebookResult(row)
+    compare = True  # whether the pictures shown are compared with the mirror's
 
     def check(label):
+        nonlocal compare
         values = _kernel_values(page, variable)
         readouts = page.evaluate(
             "[...window.__box.querySelectorAll('.widget-readout')].map(e => e.innerText)")
@@ -519,8 +525,15 @@ def run_notebook(playwright, browser_url: str, base: str, token: str, row: str, 
             result.failures.append(f"{label}: the sliders show {readouts}, the kernel has "
                                    f"{expected_readouts}")
         mirror.set(**values)
+        if not compare:
+            return None
         expected = mirror.render_png()
         shown = _final_png(page)
+        if label == "warm-up" and not own_figures and not same_picture(shown, expected):
+            compare = False
+            result.notes.append("its figure is not this checkout's picture (another design): "
+                                "pictures not compared, slider values are")
+            return shown
         if not same_picture(shown, expected):
             time.sleep(3)  # late rather than dropped?
             shown = _final_png(page)
@@ -654,7 +667,7 @@ def run(notebooks=None, keys=12, drags=6, bursts=2, seed=1, against=None) -> dic
                 rng = np.random.default_rng([seed, index])
                 results[label].append(
                     run_notebook(playwright, browser_url, base, token, row, keys, drags,
-                                 bursts, rng))
+                                 bursts, rng, own_figures=label == "this"))
     return results
 
 

@@ -33,7 +33,10 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+# whose crashmodel is measured: this checkout's, or (for the kernel-side steps of
+# --against PATH, measured by this file in a process of their own) PATH's
+MEASURED = Path(os.environ.get("CRASHMODEL_MEASURED_CHECKOUT", ROOT))
+sys.path.insert(0, str(MEASURED))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 import crashmodel as cm  # noqa: E402
@@ -312,8 +315,9 @@ def bench_live(args):
     """Live sliders end to end (benchmarks/live.py), beside each figure's kernel-side step.
 
     With --against PATH (another checkout of this repository, e.g. a worktree of
-    main), each notebook also runs there, right after or before this one, under the
-    same machine load; PATH's kernel-side steps come from PATH's own code.
+    main, or any earlier commit), each notebook also runs there, right after or before
+    this one, under the same machine load; PATH's kernel-side steps are PATH's figures
+    timed by this file, so that both checkouts are measured the same way.
     """
     import json
     from dataclasses import asdict
@@ -324,11 +328,13 @@ def bench_live(args):
     steps = {"this": kernel_steps(notebooks)}
     if args.against:
         with tempfile.NamedTemporaryFile(suffix=".json") as out:
-            subprocess.run([sys.executable, str(Path(args.against) / "benchmarks" / "run.py"),
+            subprocess.run([sys.executable, str(Path(__file__).resolve()),
                             "--kernel-steps", out.name, "--notebooks",
                             *[row for row in notebooks if (Path(args.against) / "notebooks" /
                               f"{live.NOTEBOOKS[row][0]}.ipynb").is_file()]],
-                           check=True, env={**os.environ, "PYTHONPATH": str(args.against)})
+                           check=True, env={**os.environ, "PYTHONPATH": str(args.against),
+                                            "CRASHMODEL_MEASURED_CHECKOUT":
+                                                str(Path(args.against).resolve())})
             steps["against"] = json.loads(Path(out.name).read_text())
     runs = {label: [] for label in steps}
     for run in range(args.repeat):
@@ -393,7 +399,7 @@ def main():
                         help="live: print the table of the runs stored by --json in these files")
     parser.add_argument("--kernel-steps", metavar="FILE", help=argparse.SUPPRESS)
     args = parser.parse_args()
-    if args.kernel_steps:  # for --against: this checkout's kernel-side steps, as JSON
+    if args.kernel_steps:  # for --against: the measured checkout's kernel-side steps, as JSON
         import json
 
         import live
