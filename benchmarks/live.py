@@ -261,6 +261,13 @@ class DevToolsPage:
                   x=self._mouse[0], y=self._mouse[1], button="left", buttons=self._buttons,
                   clickCount=1)
 
+    def drag(self, x0: float, y: float, x1: float, steps: int = 10) -> None:
+        """A fast drag: press at (x0, y), move to (x1, y) in ``steps`` mouse moves, let go."""
+        self.mouse_move(x0, y)
+        self.mouse_button(down=True)
+        self.mouse_move(x1, y, steps=steps)
+        self.mouse_button(down=False)
+
     def screenshot(self, path: Path) -> None:
         data = self.send("Page.captureScreenshot", format="png")["data"]
         Path(path).write_bytes(base64.b64decode(data))
@@ -589,10 +596,7 @@ def run_notebook(playwright, browser_url: str, base: str, token: str, row: str, 
             if abs(x1 - x0) < shift:
                 x1 = x0 + (shift if x0 < box_track["x"] + box_track["width"] / 2 else -shift)
             since = _now(page)
-            page.mouse_move(x0, y)
-            page.mouse_button(down=True)
-            page.mouse_move(x1, y, steps=10)
-            page.mouse_button(down=False)
+            page.drag(x0, y, x1)
             timed("drag", i, _last_input(page, ["pointermove", "pointerup"]), since)
         # held key: BURST_KEYS presses BURST_INTERVAL_MS apart, faster than a step; the
         # time is from the last press to the last picture, which must be the last value

@@ -78,12 +78,9 @@ def _record(row: str, keys: int, drags: int, seed: int) -> tuple[bytes, list, li
                 else:
                     track = live._in_box(page, ".noUi-target", 0, "box")
                     handle = live._in_box(page, ".noUi-handle", 0, "box")
-                    y = handle["y"] + handle["height"] / 2
-                    page.mouse_move(handle["x"] + handle["width"] / 2, y)
-                    page.mouse_button(down=True)
-                    page.mouse_move(track["x"] + track["width"] * rng.uniform(0.1, 0.9), y,
-                                    steps=10)
-                    page.mouse_button(down=False)
+                    page.drag(handle["x"] + handle["width"] / 2,
+                              handle["y"] + handle["height"] / 2,
+                              track["x"] + track["width"] * rng.uniform(0.1, 0.9))
                     kind, types = "drag", ["pointermove", "pointerup"]
                 move = live._move_record(kind, live._last_input(page, types),
                                          live._settle(page, since))
