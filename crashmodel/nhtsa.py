@@ -281,6 +281,13 @@ class _Archive:
         """Bytes of each named file, in order; none larger than :data:`MAX_FILE_BYTES`."""
         return list(self.each(names))
 
+    def declared_size(self, names: Sequence[str]) -> int:
+        """The bytes the named files hold, as a zip's directory declares them (a hint,
+        checked as each member is read); 0 for a folder's files, not looked at yet."""
+        if not self.is_zip:
+            return 0
+        return sum(self._infos[self.members[name]].file_size for name in names)
+
     def each(self, names: Sequence[str]) -> Iterator[bytes]:
         """As :meth:`read`, one file at a time (each may be dropped before the next is read)."""
         if not self.is_zip:
@@ -770,16 +777,21 @@ class NHTSATest:
     ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], tuple[str, ...]]:
         rows = self._rows(numbers, name)
         names = [row["file"] for row in rows]
-        time, values = _parse_channels(self._archive.each(names), names)
+        time, converted = _parse_channels(
+            self._archive.each(names), names, self._archive.declared_size(names)
+        )
         factors = np.array([UNITS[row["units"]][0] for row in rows])
         with np.errstate(over="ignore", invalid="ignore"):
-            converted = values * factors[:, None]
+            converted *= factors[:, None]  # in place: the parsed values are this call's own
             total = converted.sum()  # finite only if every sample is: one pass, no array
         if not np.isfinite(total) and not np.isfinite(converted).all():
             channel, sample = (int(i[0]) for i in np.nonzero(~np.isfinite(converted)))
             row = rows[channel]
+            # the value as read: the channel's file again (the parsed values are converted)
+            file = names[channel : channel + 1]
+            _, read = _parse_channels(self._archive.each(file), file)
             raise ValueError(
-                f"{names[channel]}, line {sample + 1}: the value {float(values[channel, sample])!r} "
+                f"{names[channel]}, line {sample + 1}: the value {float(read[0, sample])!r} "
                 f"{row['units']} is {float(converted[channel, sample])!r} "
                 f"{UNITS[row['units']][1]} in SI, "
                 f"beyond the largest finite number: not a measured sample"
@@ -833,16 +845,18 @@ def _describe_time(time: np.ndarray) -> str:
 
 
 def _parse_channels(
-    blobs: Iterable[bytes], names: list[str]
+    blobs: Iterable[bytes], names: list[str], size: int = 0
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-    """The shared time [s] and the values of each channel file, shape (files, n).
+    """The shared time [s] and the values of each channel file, shape (files, n): new
+    arrays, the caller's own.
 
     The files (a file without a final newline gets one) are copied one after
-    the other into one buffer as they come; files of NHTSA's fixed-point lines
+    the other into one buffer as they come (``size``, the bytes they are
+    expected to hold, sizes it at once); files of NHTSA's fixed-point lines
     (six decimals) are read from it by :func:`_fixed_point_joined`, all at
     once; any other files by :func:`_parse_general`.
     """
-    buffer, lengths = _joined(blobs)
+    buffer, lengths = _joined(blobs, size + len(names))
     return _fixed_point_joined(buffer, lengths, names) or _parse_general(
         _split(buffer, lengths), names
     )
@@ -876,7 +890,8 @@ def _point_and_end_xor(end: int) -> np.uint64:
 
 _POINT_AND_END_XORS = {end: _point_and_end_xor(end) for end in (9, 10)}
 _ALL_BYTES = np.uint64(0xFFFFFFFFFFFFFFFF)
-_DIVISORS = np.array([1e7, -1e7])  # of ten times the millionths: by the sign
+_TEN_MILLION = np.uint64(10**7)
+_TOP_BIT_SHIFT = np.uint64(63)  # the sign bit of a double
 # (multiplier, shift, mask of the next step): two digits, then four, then eight, at once
 _SWAR_STEPS = (
     (np.uint64(10 << 8 | 1), np.uint64(8), np.uint64(0x00FF00FF00FF00FF)),
@@ -907,16 +922,20 @@ _SCRATCH_BYTES = 64 * 2**20
 _SCRATCH = threading.local()
 
 
-def _joined(blobs: Iterable[bytes]) -> tuple[bytearray, list[int]]:
+def _joined(blobs: Iterable[bytes], size: int = 0) -> tuple[bytearray, list[int]]:
     """The blobs one after the other between two :data:`_FIELD_PAD`, each ending with a
     newline (one is added where a file has none), and the length of each so ended.
 
     The buffer may be longer than its contents: it is this thread's scratch
-    buffer, reused while it is large enough (kept up to :data:`_SCRATCH_BYTES`).
-    Each blob is copied in as it comes, so that a caller streaming them never
-    holds more than one.
+    buffer, reused while it is large enough (kept up to :data:`_SCRATCH_BYTES`),
+    else one of ``size`` bytes (what the blobs are expected to hold, up to
+    :data:`_SCRATCH_BYTES`), grown if they hold more.  Each blob is copied in
+    as it comes, so that a caller streaming them never holds more than one.
     """
-    buffer: bytearray = getattr(_SCRATCH, "buffer", None) or bytearray(2**20)
+    wanted = max(2**20, min(size, _SCRATCH_BYTES) + 2 * _WINDOW)
+    buffer: bytearray | None = getattr(_SCRATCH, "buffer", None)
+    if buffer is None or len(buffer) < wanted:  # one buffer, not one for each doubling
+        buffer = bytearray(wanted)
     lengths: list[int] = []
     at = _WINDOW
     for blob in blobs:
@@ -956,15 +975,14 @@ def _newlines(data: npt.NDArray[np.uint8]) -> npt.NDArray[np.intp]:
     Searched eight bytes at a time (as numpy finds nonzero words faster than
     nonzero bytes): a word holds at most one newline where lines are longer
     than 8 bytes, and its byte is then found by one multiplication; where a
-    word holds two (more than one bit set), byte by byte.
+    word holds two (fewer words than newlines), byte by byte.
     """
     is_newline = data == 10
     words = is_newline[: data.size // 8 * 8].view(np.uint64)  # the pad: no newline left out
     found = np.flatnonzero(words != 0)
-    holding = words[found]  # each a byte 1 where a newline is: one bit set, if one newline
-    if (holding & (holding - np.uint64(1))).any():  # a word of two newlines
+    if found.size != np.count_nonzero(is_newline):  # a word of two newlines
         return np.flatnonzero(is_newline)
-    byte = ((holding * _BYTE_INDEX) >> np.uint64(7 * 8)).view(np.intp)  # the top byte
+    byte = ((words[found] * _BYTE_INDEX) >> np.uint64(7 * 8)).view(np.intp)  # the top byte
     found *= 8
     found += byte
     return found
@@ -1019,10 +1037,12 @@ def _window_numbers(
         return False
     if np.bitwise_or.reduce(decimals) & _POINT_AND_END:  # no point where it belongs
         return False
-    numbers = _digits_value(words)  # the integer digits, ten times the six decimals
-    np.multiply(numbers[:, 0], 1e7, out=out)  # exact: at most 10**15
-    out += numbers[:, 1]
-    out /= _DIVISORS.take(negative.view(np.uint8))  # x / -1e7 is exactly -(x / 1e7)
+    _digits_value(words)  # the integer digits, ten times the six decimals
+    integers *= _TEN_MILLION  # ten times the millionths, exact in integers: below 10**15
+    integers += decimals
+    np.divide(integers, 1e7, out=out)  # each exact as a double: one correctly rounded division
+    # -x / 1e7 is exactly -(x / 1e7): the sign bit set where the text has a '-'
+    out.view(np.uint64)[...] |= negative.astype(np.uint64) << _TOP_BIT_SHIFT
     return True
 
 
@@ -1167,7 +1187,7 @@ def _parse_general(
         size = int(counts[0])
         times_of = data[:, 0].reshape(len(blobs), size)
         if (times_of == times_of[0]).all():
-            return times_of[0].copy(), data[:, 1].reshape(len(blobs), size)
+            return times_of[0].copy(), data[:, 1].reshape(len(blobs), size).copy()
     # the time bases differ: name the files whose time column differs from most channels'
     times = [data[start:stop, 0] for start, stop in zip(edges[:-1], edges[1:])]
     shapes = Counter(
@@ -1187,7 +1207,7 @@ def _parse_general(
                 )
                 + "): channels must share one time base to be read together"
             )
-    return times[reference], data[:, 1].reshape(len(blobs), size)
+    return times[reference].copy(), data[:, 1].reshape(len(blobs), size).copy()
 
 
 def _test_number(lines: list[str], stem: str, source: str) -> int:

@@ -743,9 +743,16 @@ MUTANTS = [
         "the first file's negative times read as positive",
     ),
     M(
+        "nhtsa.fast_path_value_sign_dropped",
+        "nhtsa.py",
+        "    out.view(np.uint64)[...] |= negative.astype(np.uint64) << _TOP_BIT_SHIFT\n",
+        "    pass\n",
+        "the values' minus signs dropped",
+    ),
+    M(
         "nhtsa.fast_path_two_newlines_a_word",
         "nhtsa.py",
-        "    if (holding & (holding - np.uint64(1))).any():  # a word of two newlines\n",
+        "    if found.size != np.count_nonzero(is_newline):  # a word of two newlines\n",
         "    if False:\n",
         "a word of two newlines taken for one: a line lost",
     ),
