@@ -781,9 +781,13 @@ class NHTSATest:
             self._archive.each(names), names, self._archive.declared_size(names)
         )
         factors = np.array([UNITS[row["units"]][0] for row in rows])
+        # in place (the parsed values are this call's own), only the channels not in SI; the
+        # parsed values are finite, so only a factor above 1 can make one too large
+        scaled, growing = np.flatnonzero(factors != 1.0), np.flatnonzero(factors > 1.0)
         with np.errstate(over="ignore", invalid="ignore"):
-            converted *= factors[:, None]  # in place: the parsed values are this call's own
-            total = converted.sum()  # finite only if every sample is: one pass, no array
+            if scaled.size:
+                converted[scaled] *= factors[scaled, None]
+            total = converted[growing].sum()  # finite only if every sample is: one pass
         if not np.isfinite(total) and not np.isfinite(converted).all():
             channel, sample = (int(i[0]) for i in np.nonzero(~np.isfinite(converted)))
             row = rows[channel]
@@ -964,11 +968,46 @@ def _split(buffer: bytearray, lengths: list[int]) -> list[bytes]:
     return [bytes(buffer[start:stop]) for start, stop in zip(ends[:-1], ends[1:])]
 
 
+class _Workspace:
+    """Arrays the fast path writes its intermediate results in, reused from one pass and
+    one test to the next (one workspace a thread: :func:`_workspace`).
+
+    A pass allocates only the positions of its newlines and its gather of
+    windows; all else it writes in these.  glibc hands large freed blocks back
+    to the system when the free space passes a threshold it adapts as it
+    goes, and each new block is paid again in page faults (as much as the
+    pass itself), so that a pass's many temporaries made its cost depend on
+    what had run before it.
+    """
+
+    def __init__(self) -> None:
+        self._arrays: dict[str, npt.NDArray[Any]] = {}
+
+    def array(self, name: str, size: int, dtype: npt.DTypeLike) -> npt.NDArray[Any]:
+        """The workspace's array ``name``: ``size`` items of ``dtype``, contents undefined."""
+        array = self._arrays.get(name)
+        if array is None or array.size < size or array.dtype != np.dtype(dtype):
+            array = self._arrays[name] = np.empty(max(size, 1024), dtype)
+        return array[:size]
+
+
+_WORKSPACES = threading.local()
+
+
+def _workspace() -> _Workspace:
+    """This thread's :class:`_Workspace`."""
+    work: _Workspace | None = getattr(_WORKSPACES, "work", None)
+    if work is None:
+        work = _WORKSPACES.work = _Workspace()
+    return work
+
+
 # times a word with one byte 1 (at byte i): byte i lands in the top byte, which is then i
 _BYTE_INDEX = np.uint64(0x0001020304050607)
+_TOP_BYTE_SHIFT = np.uint64(7 * 8)
 
 
-def _newlines(data: npt.NDArray[np.uint8]) -> npt.NDArray[np.intp]:
+def _newlines(data: npt.NDArray[np.uint8], work: _Workspace | None = None) -> npt.NDArray[np.intp]:
     """Positions of the newlines of ``data``, whose length is a multiple of 8 or which
     ends with :data:`_FIELD_PAD`.
 
@@ -977,18 +1016,23 @@ def _newlines(data: npt.NDArray[np.uint8]) -> npt.NDArray[np.intp]:
     than 8 bytes, and its byte is then found by one multiplication; where a
     word holds two (fewer words than newlines), byte by byte.
     """
-    is_newline = data == 10
+    work = work or _Workspace()
+    is_newline = np.equal(data, 10, out=work.array("is_newline", data.size, np.bool_))
     words = is_newline[: data.size // 8 * 8].view(np.uint64)  # the pad: no newline left out
-    found = np.flatnonzero(words != 0)
+    found = np.flatnonzero(np.not_equal(words, 0, out=work.array("word", words.size, np.bool_)))
     if found.size != np.count_nonzero(is_newline):  # a word of two newlines
         return np.flatnonzero(is_newline)
-    byte = ((words[found] * _BYTE_INDEX) >> np.uint64(7 * 8)).view(np.intp)  # the top byte
+    byte = np.take(words, found, out=work.array("byte", found.size, np.uint64))
+    byte *= _BYTE_INDEX
+    byte >>= _TOP_BYTE_SHIFT  # the top byte: the newline's in its word
     found *= 8
-    found += byte
+    found += byte.view(np.intp)
     return found
 
 
-def _newlines_between(data: npt.NDArray[np.uint8], begin: int, end: int) -> npt.NDArray[np.intp]:
+def _newlines_between(
+    data: npt.NDArray[np.uint8], begin: int, end: int, work: _Workspace
+) -> npt.NDArray[np.intp]:
     """Positions in ``data`` of the newlines of ``data[begin:end]``, which ``data`` follows
     with :data:`_FIELD_PAD` or more.
 
@@ -996,7 +1040,7 @@ def _newlines_between(data: npt.NDArray[np.uint8], begin: int, end: int) -> npt.
     some files stays in the processor's cache), cut to the span.
     """
     first = begin - begin % 8
-    found = _newlines(data[first : end + (-end) % 8])
+    found = _newlines(data[first : end + (-end) % 8], work)
     found += first
     return found[np.searchsorted(found, begin) : np.searchsorted(found, end)]
 
@@ -1014,17 +1058,19 @@ def _window_numbers(
     negative: npt.NDArray[np.bool_],
     end: int,
     out: npt.NDArray[np.float64],
+    work: _Workspace | None = None,
 ) -> bool:
     """Write in ``out`` the numbers ``[-]digits.dddddd`` that end each window of
     :func:`_windows` (the byte ``end`` closes each, a tab or a newline); False if one is not.
 
     ``first_digit`` is the column of each number's first digit in its window
     (after a '-' where ``negative``): at most 7, so that the integer digits,
-    one to eight, fill the first word up to the point.  ``words`` is
-    overwritten.
+    one to eight, fill the first word up to the point.  ``words`` (contiguous,
+    shape (n, 2)) and ``first_digit`` are overwritten.
     """
+    work = work or _Workspace()
     columns = first_digit.view(np.uint64)  # a number longer than the window: above 7
-    if (columns > 7).any():
+    if np.greater(columns, 7, out=work.array("flag", columns.size, np.bool_)).any():
         return False
     # each byte its digit value, the point and the end zero; the bytes before the first
     # digit (the time text or the sign) masked off
@@ -1032,7 +1078,8 @@ def _window_numbers(
     flat = words.reshape(-1)
     flat ^= _DIGIT_XOR
     decimals ^= _POINT_AND_END_XORS[end]
-    integers &= _ALL_BYTES << (columns << np.uint64(3))
+    columns <<= np.uint64(3)  # the mask's shift: eight bits a column
+    integers &= np.left_shift(_ALL_BYTES, columns, out=columns)
     if words.view(np.uint8).max() > 9:  # a byte that is no digit
         return False
     if np.bitwise_or.reduce(decimals) & _POINT_AND_END:  # no point where it belongs
@@ -1042,7 +1089,8 @@ def _window_numbers(
     integers += decimals
     np.divide(integers, 1e7, out=out)  # each exact as a double: one correctly rounded division
     # -x / 1e7 is exactly -(x / 1e7): the sign bit set where the text has a '-'
-    out.view(np.uint64)[...] |= negative.astype(np.uint64) << _TOP_BIT_SHIFT
+    sign = np.left_shift(negative, _TOP_BIT_SHIFT, out=decimals, dtype=np.uint64)
+    out.view(np.uint64)[...] |= sign
     return True
 
 
@@ -1085,8 +1133,9 @@ def _fixed_point_joined(
     ``buffer`` and ``lengths`` as :func:`_joined` gives them.  None whenever a
     byte of a file is not as the fast path reads it; the caller then reads the
     files the general way.  The files are read some at a time (their arrays
-    stay in the processor's cache): their newlines, each line's head against
-    the first file's time text, and the values.
+    stay in the processor's cache, in this thread's :class:`_Workspace`):
+    their newlines, each line's head against the first file's time text, and
+    the values.
     """
     if not lengths:
         return None
@@ -1103,41 +1152,60 @@ def _fixed_point_joined(
         return None
     after_tab_column = tab_column + 1
     kept = np.where(np.arange(_WINDOW) <= tab_column[:, None], np.uint8(255), np.uint8(0))
-    time_text = _windows(data, first_starts + _WINDOW) & kept.view("<u8")
+    kept_words = kept.view("<u8")
+    time_text = _windows(data, first_starts + _WINDOW) & kept_words
     bounds = np.cumsum([_WINDOW, *lengths]).tolist()  # each file's first byte, and the end
     pairs = np.ndarray((data.size - 2 * _WINDOW + 1,), f"V{2 * _WINDOW}", data, strides=(1,))
     values = np.empty((files, lines))
     group = max(1, _CHUNK_LINES // lines)  # files a pass takes: its arrays stay in the cache
+    work = _workspace()
     for begin in range(0, files, group):
         stop = min(files, begin + group)
-        newlines = _newlines_between(data, bounds[begin], bounds[stop])
+        count = (stop - begin) * lines  # lines of the pass
+        newlines = _newlines_between(data, bounds[begin], bounds[stop], work)
         # as many lines in each file as in the first, each file's last one ending it
-        last_bytes = np.asarray(bounds[begin + 1 : stop + 1]) - 1
-        if newlines.size != (stop - begin) * lines:
+        if newlines.size != count:
             return None
-        if not (newlines[lines - 1 :: lines] == last_bytes).all():
+        if not (newlines[lines - 1 :: lines] == np.asarray(bounds[begin + 1 : stop + 1]) - 1).all():
             return None
-        starts = np.empty_like(newlines)
-        starts[0] = bounds[begin]
-        starts[1:] = newlines[:-1] + 1
         # one gather of 32 bytes about each newline: the 16 that end a line (its value) and
         # the 16 that start the next one (its time text); the first about the newline
         # before the files' first line (or the pad)
-        around = np.empty(newlines.size + 1, np.intp)
+        around = work.array("around", count + 1, np.intp)
         around[0] = bounds[begin] - _WINDOW
         np.subtract(newlines, _WINDOW - 1, out=around[1:])
         windows = pairs[around].view(f"V{_WINDOW}").reshape(-1, 2)
         # every line's time text and tab, byte for byte those of the first file's line
-        heads = windows[:-1, 1].copy().view("<u8").reshape(stop - begin, lines, 2)
-        if ((heads & kept.view("<u8")) != time_text).any():
+        heads = work.array("words", 2 * count, np.uint64).view(f"V{_WINDOW}")
+        np.copyto(heads, windows[:-1, 1])
+        head_words = heads.view("<u8").reshape(stop - begin, lines, 2)
+        head_words &= kept_words
+        if np.not_equal(
+            head_words,
+            time_text,
+            out=work.array("pair_flag", 2 * count, np.bool_).reshape(head_words.shape),
+        ).any():
             return None
         # every value: [-]digits.dddddd, right-aligned on its newline in a window of 16 bytes
-        after_tabs = (starts.reshape(stop - begin, lines) + after_tab_column).ravel()
-        negative = data[after_tabs] == 45
-        first_digit = after_tabs - newlines  # the column of the value's first digit in the window
-        first_digit += _WINDOW - 1 + negative
-        digits = windows[1:, 0].copy().view("<u8").reshape(-1, 2)
-        if not _window_numbers(digits, first_digit, negative, 10, values[begin:stop].reshape(-1)):
+        after_tabs = work.array("after_tab", count, np.intp)
+        after_tabs[0] = bounds[begin]
+        np.add(newlines[:-1], 1, out=after_tabs[1:])  # each line's first byte
+        line_starts = after_tabs.reshape(stop - begin, lines)
+        line_starts += after_tab_column
+        negative = np.equal(
+            np.take(data, after_tabs, out=work.array("sign_byte", count, np.uint8)),
+            45,
+            out=work.array("negative", count, np.bool_),
+        )
+        first_digit = np.subtract(after_tabs, newlines, out=after_tabs)
+        first_digit += _WINDOW - 1  # the column of the value's first digit in the window
+        first_digit += negative
+        digits = heads  # the time texts are checked: their words take the values' digits
+        np.copyto(digits, windows[1:, 0])
+        words = digits.view("<u8").reshape(-1, 2)
+        if not _window_numbers(
+            words, first_digit, negative, 10, values[begin:stop].reshape(-1), work
+        ):
             return None
     return time, values
 
