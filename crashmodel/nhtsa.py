@@ -1125,6 +1125,15 @@ def _reference_time(
     return time, starts, tabs
 
 
+class _TimeText(NamedTuple):
+    """The first file's time column as every file's lines must begin: the 16 bytes from
+    each line's start, masked after its tab, and where each line's value starts."""
+
+    words: npt.NDArray[np.uint64]  # (lines, 2): each line's time text and tab, zeros after
+    kept: npt.NDArray[np.uint64]  # (lines, 2): the mask of those bytes
+    value_column: npt.NDArray[np.intp]  # (lines,): the column after each line's tab
+
+
 def _fixed_point_joined(
     buffer: bytearray, lengths: list[int], names: list[str]
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]] | None:
@@ -1132,10 +1141,8 @@ def _fixed_point_joined(
 
     ``buffer`` and ``lengths`` as :func:`_joined` gives them.  None whenever a
     byte of a file is not as the fast path reads it; the caller then reads the
-    files the general way.  The files are read some at a time (their arrays
-    stay in the processor's cache, in this thread's :class:`_Workspace`):
-    their newlines, each line's head against the first file's time text, and
-    the values.
+    files the general way.  The files are read some at a time by
+    :func:`_fixed_point_pass` (their arrays stay in the processor's cache).
     """
     if not lengths:
         return None
@@ -1150,64 +1157,76 @@ def _fixed_point_joined(
     tab_column = tabs - first_starts
     if not (tab_column < _WINDOW).all():
         return None
-    after_tab_column = tab_column + 1
     kept = np.where(np.arange(_WINDOW) <= tab_column[:, None], np.uint8(255), np.uint8(0))
     kept_words = kept.view("<u8")
-    time_text = _windows(data, first_starts + _WINDOW) & kept_words
-    bounds = np.cumsum([_WINDOW, *lengths]).tolist()  # each file's first byte, and the end
-    pairs = np.ndarray((data.size - 2 * _WINDOW + 1,), f"V{2 * _WINDOW}", data, strides=(1,))
+    time_text = _TimeText(
+        _windows(data, first_starts + _WINDOW) & kept_words, kept_words, tab_column + 1
+    )
+    bounds = np.cumsum([_WINDOW, *lengths])  # each file's first byte, and the end
     values = np.empty((files, lines))
     group = max(1, _CHUNK_LINES // lines)  # files a pass takes: its arrays stay in the cache
     work = _workspace()
     for begin in range(0, files, group):
         stop = min(files, begin + group)
-        count = (stop - begin) * lines  # lines of the pass
-        newlines = _newlines_between(data, bounds[begin], bounds[stop], work)
-        # as many lines in each file as in the first, each file's last one ending it
-        if newlines.size != count:
-            return None
-        if not (newlines[lines - 1 :: lines] == np.asarray(bounds[begin + 1 : stop + 1]) - 1).all():
-            return None
-        # one gather of 32 bytes about each newline: the 16 that end a line (its value) and
-        # the 16 that start the next one (its time text); the first about the newline
-        # before the files' first line (or the pad)
-        around = work.array("around", count + 1, np.intp)
-        around[0] = bounds[begin] - _WINDOW
-        np.subtract(newlines, _WINDOW - 1, out=around[1:])
-        windows = pairs[around].view(f"V{_WINDOW}").reshape(-1, 2)
-        # every line's time text and tab, byte for byte those of the first file's line
-        heads = work.array("words", 2 * count, np.uint64).view(f"V{_WINDOW}")
-        np.copyto(heads, windows[:-1, 1])
-        head_words = heads.view("<u8").reshape(stop - begin, lines, 2)
-        head_words &= kept_words
-        if np.not_equal(
-            head_words,
-            time_text,
-            out=work.array("pair_flag", 2 * count, np.bool_).reshape(head_words.shape),
-        ).any():
-            return None
-        # every value: [-]digits.dddddd, right-aligned on its newline in a window of 16 bytes
-        after_tabs = work.array("after_tab", count, np.intp)
-        after_tabs[0] = bounds[begin]
-        np.add(newlines[:-1], 1, out=after_tabs[1:])  # each line's first byte
-        line_starts = after_tabs.reshape(stop - begin, lines)
-        line_starts += after_tab_column
-        negative = np.equal(
-            np.take(data, after_tabs, out=work.array("sign_byte", count, np.uint8)),
-            45,
-            out=work.array("negative", count, np.bool_),
-        )
-        first_digit = np.subtract(after_tabs, newlines, out=after_tabs)
-        first_digit += _WINDOW - 1  # the column of the value's first digit in the window
-        first_digit += negative
-        digits = heads  # the time texts are checked: their words take the values' digits
-        np.copyto(digits, windows[1:, 0])
-        words = digits.view("<u8").reshape(-1, 2)
-        if not _window_numbers(
-            words, first_digit, negative, 10, values[begin:stop].reshape(-1), work
+        if not _fixed_point_pass(
+            data, bounds[begin : stop + 1], time_text, values[begin:stop], work
         ):
             return None
     return time, values
+
+
+def _fixed_point_pass(
+    data: npt.NDArray[np.uint8],
+    bounds: npt.NDArray[np.intp],
+    time_text: _TimeText,
+    out: npt.NDArray[np.float64],
+    work: _Workspace,
+) -> bool:
+    """Read the files of ``data`` between ``bounds`` (each file's first byte, and the end of
+    the last) into ``out`` (files, lines); False if one is not as the fast path reads it.
+
+    Their newlines, each line's head against the first file's time text, and
+    the values.  The pass allocates its newlines and its gather (freed when it
+    returns); all else is written in ``work``.
+    """
+    files, lines = out.shape
+    count = files * lines  # lines of the pass
+    newlines = _newlines_between(data, int(bounds[0]), int(bounds[-1]), work)
+    # as many lines in each file as in the first, each file's last one ending it
+    if newlines.size != count or not (newlines[lines - 1 :: lines] == bounds[1:] - 1).all():
+        return False
+    # one gather of 32 bytes about each newline: the 16 that end a line (its value) and
+    # the 16 that start the next one (its time text); the first about the newline before
+    # the files' first line (or the pad)
+    around = work.array("around", count + 1, np.intp)
+    around[0] = bounds[0] - _WINDOW
+    np.subtract(newlines, _WINDOW - 1, out=around[1:])
+    pairs = np.ndarray((data.size - 2 * _WINDOW + 1,), f"V{2 * _WINDOW}", data, strides=(1,))
+    windows = pairs[around].view(f"V{_WINDOW}").reshape(-1, 2)
+    # every line's time text and tab, byte for byte those of the first file's line (a copy
+    # of 16-byte items: numpy's passes over contiguous words are the fast ones)
+    heads = work.array("words", 2 * count, np.uint64).view(f"V{_WINDOW}")
+    np.copyto(heads, windows[:-1, 1])
+    head_words = heads.view("<u8").reshape(files, lines, 2)
+    head_words &= time_text.kept
+    differs = work.array("differs", 2 * count, np.bool_).reshape(head_words.shape)
+    if np.not_equal(head_words, time_text.words, out=differs).any():
+        return False
+    # every value: [-]digits.dddddd, right-aligned on its newline in a window of 16 bytes
+    value_starts = work.array("value_start", count, np.intp)
+    value_starts[0] = bounds[0]
+    np.add(newlines[:-1], 1, out=value_starts[1:])  # each line's first byte
+    line_starts = value_starts.reshape(files, lines)
+    line_starts += time_text.value_column
+    signs = np.take(data, value_starts, out=work.array("sign", count, np.uint8))
+    negative = np.equal(signs, 45, out=work.array("negative", count, np.bool_))
+    first_digit = np.subtract(value_starts, newlines, out=value_starts)
+    first_digit += _WINDOW - 1  # the column of the value's first digit in the window
+    first_digit += negative
+    digits = heads  # the time texts are checked: their words take the values' digits
+    np.copyto(digits, windows[1:, 0])
+    words = digits.view("<u8").reshape(-1, 2)
+    return _window_numbers(words, first_digit, negative, 10, out.reshape(-1), work)
 
 
 #: Lines a pass of the fast path reads at a time: its arrays (a few hundred kB) stay in the

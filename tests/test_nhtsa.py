@@ -1038,3 +1038,28 @@ def test_the_newlines_are_found_however_close(spacing):
     text[::spacing] = 10
     data = np.concatenate([text, np.zeros(16, np.uint8)])
     np.testing.assert_array_equal(cm.nhtsa._newlines(data), np.flatnonzero(data == 10))
+
+
+def test_reading_the_channels_allocates_little_beyond_what_it_returns():
+    # A pass of the fast path writes its intermediate arrays in this thread's workspace and
+    # allocates only its newlines and its gather of 32 bytes a line; the joined text is
+    # this thread's buffer too.  Whatever a read allocates beyond its result is freed, and
+    # large freed blocks go back to the system (their pages faulted in again the next
+    # time): the peak of a second read, beyond its result, stays within a few passes'.
+    import tracemalloc
+
+    test = cm.read_nhtsa_test(SHIPPED)
+    numbers = [int(n) for n in test.channels["number"][test.channels["file"].notna()]]
+    test.signals(numbers)  # the workspace and the buffer, as a first read leaves them
+    tracemalloc.start()
+    try:
+        time_, values, _ = test.signals(numbers)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    result = time_.nbytes + values.nbytes  # 178 channels of 3,500 samples: 5 MB
+    lines_a_pass = max(cm.nhtsa._CHUNK_LINES, time_.size)
+    # the gather (32 bytes a line and one), the newlines (8 bytes a line) and the
+    # positions of the words that hold them, and one member's bytes (at most 80 kB here)
+    bound = 48 * (lines_a_pass + 1) + 80_000
+    assert peak - result <= bound, (peak - result, bound)
