@@ -984,11 +984,19 @@ class _Workspace:
         self._arrays: dict[str, npt.NDArray[Any]] = {}
 
     def array(self, name: str, size: int, dtype: npt.DTypeLike) -> npt.NDArray[Any]:
-        """The workspace's array ``name``: ``size`` items of ``dtype``, contents undefined."""
+        """The workspace's array ``name``: ``size`` items of ``dtype``, contents undefined
+        (a new one, not kept, beyond :data:`_WORKSPACE_BYTES`: a pass over one huge file)."""
         array = self._arrays.get(name)
         if array is None or array.size < size or array.dtype != np.dtype(dtype):
-            array = self._arrays[name] = np.empty(max(size, 1024), dtype)
+            array = np.empty(max(size, 1024), dtype)
+            if array.nbytes <= _WORKSPACE_BYTES:
+                self._arrays[name] = array
         return array[:size]
+
+
+#: The largest array a :class:`_Workspace` keeps [bytes]: a pass of :data:`_CHUNK_LINES`
+#: lines needs 16 bytes a line at most (one of a file of more lines, as many as it has).
+_WORKSPACE_BYTES = 8 * 2**20
 
 
 _WORKSPACES = threading.local()

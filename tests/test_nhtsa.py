@@ -1063,3 +1063,21 @@ def test_reading_the_channels_allocates_little_beyond_what_it_returns():
     # positions of the words that hold them, and one member's bytes (at most 80 kB here)
     bound = 48 * (lines_a_pass + 1) + 80_000
     assert peak - result <= bound, (peak - result, bound)
+
+
+def test_a_pass_too_large_for_the_workspace_reads_the_same_and_is_not_kept(monkeypatch):
+    rng = np.random.default_rng(31)
+    texts = _fixed_point_files(rng, lines=300)
+    blobs, names = _blobs(texts), [f"v1.{k:03d}" for k in range(len(texts))]
+    kept = cm.nhtsa._Workspace()
+    monkeypatch.setattr(cm.nhtsa, "_workspace", lambda: kept)
+    monkeypatch.setattr(cm.nhtsa, "_WORKSPACE_BYTES", 1023)  # less than any array's 1024 items
+    fast = _parse_fixed_point(blobs, names)
+    assert fast is not None and not kept._arrays  # every array new, none kept
+    for got, want in zip(fast, cm.nhtsa._parse_general(blobs, names)):
+        np.testing.assert_array_equal(_bits(got), _bits(want))
+    monkeypatch.setattr(cm.nhtsa, "_WORKSPACE_BYTES", 8 * 2**20)
+    again = _parse_fixed_point(blobs, names)  # now kept, and reused: the same numbers
+    assert kept._arrays and _parse_fixed_point(blobs, names) is not None
+    for got, want in zip(again, fast):
+        np.testing.assert_array_equal(_bits(got), _bits(want))
