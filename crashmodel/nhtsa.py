@@ -1093,12 +1093,14 @@ def _window_numbers(
     if np.bitwise_or.reduce(decimals) & _POINT_AND_END:  # no point where it belongs
         return False
     _digits_value(words)  # the integer digits, ten times the six decimals
-    integers *= _TEN_MILLION  # ten times the millionths, exact in integers: below 10**15
-    integers += decimals
-    np.divide(integers, 1e7, out=out)  # each exact as a double: one correctly rounded division
+    # ten times the millionths, exact in integers (below 10**15), in contiguous words
+    tenfold = np.multiply(integers, _TEN_MILLION, out=work.array("tenfold", out.size, np.uint64))
+    tenfold += decimals
+    np.divide(tenfold, 1e7, out=out)  # each exact as a double: one correctly rounded division
     # -x / 1e7 is exactly -(x / 1e7): the sign bit set where the text has a '-'
-    sign = np.left_shift(negative, _TOP_BIT_SHIFT, out=decimals, dtype=np.uint64)
-    out.view(np.uint64)[...] |= sign
+    sign = np.left_shift(negative, _TOP_BIT_SHIFT, out=tenfold, dtype=np.uint64)
+    bits = out.view(np.uint64)
+    np.bitwise_or(bits, sign, out=bits)
     return True
 
 

@@ -724,7 +724,7 @@ MUTANTS = [
     M(
         "nhtsa.fast_path_time_text_unchecked",
         "nhtsa.py",
-        '    if ((heads & kept.view("<u8")) != time_text).any():\n',
+        "    if np.not_equal(head_words, time_text.words, out=differs).any():\n",
         "    if False:\n",
         "a file's time column taken from the first file's without a look",
     ),
@@ -745,7 +745,7 @@ MUTANTS = [
     M(
         "nhtsa.fast_path_value_sign_dropped",
         "nhtsa.py",
-        "    out.view(np.uint64)[...] |= negative.astype(np.uint64) << _TOP_BIT_SHIFT\n",
+        "    np.bitwise_or(bits, sign, out=bits)\n",
         "    pass\n",
         "the values' minus signs dropped",
     ),
