@@ -603,6 +603,103 @@ def _vehicle(line_number: int, line: str, source: str) -> NHTSAVehicle:
     )
 
 
+def _instrumentation(
+    records: list[tuple[int, str]], files: dict[int, str], source: str
+) -> dict[str, list[Any]]:
+    """The INSTRUMENTATION records as the channel table's columns (see :class:`NHTSATest`).
+
+    Read column by column, each column in one pass of a builtin: an EV5 has hundreds of
+    records, and the calls per record and field cost more than the fields.  Each record is
+    split once into at most 21 parts (the 21st is then the fields after the 20th joined by
+    ``|``: the comment).  A record with fewer than 20 fields, a channel or vehicle number
+    that is not an integer 0 or more, or a channel listed twice sends the records through
+    :func:`_instrumentation_rows`, record by record, which raises naming the first bad one.
+    """
+    parts = [line.split("|", _INSTRUMENTATION_FIELDS) for _, line in records]
+    if min(map(len, parts)) < _INSTRUMENTATION_FIELDS:
+        return _instrumentation_rows(records, files, source)
+    fields = list(zip(*parts))  # the first 20 fields of every record (zip stops there)
+    try:
+        numbers = list(map(int, map(str.strip, fields[1])))
+        vehicles = list(map(int, map(str.strip, fields[0])))
+    except ValueError:
+        return _instrumentation_rows(records, files, source)
+    if min(numbers) < 0 or min(vehicles) < 0 or len(set(numbers)) < len(numbers):
+        return _instrumentation_rows(records, files, source)
+    return {
+        "number": numbers,
+        "vehicle": vehicles,
+        "sensor": list(map(str.strip, fields[2])),
+        "location": list(map(str.strip, fields[4])),
+        "axis": list(map(str.strip, fields[5])),
+        "units": list(map(str.strip, fields[7])),
+        "description": list(map(str.strip, fields[19])),
+        "file": list(map(files.get, numbers)),
+        "ev5_line": [line_number for line_number, _ in records],
+        "comment": [
+            p[_INSTRUMENTATION_FIELDS].strip() if len(p) > _INSTRUMENTATION_FIELDS else ""
+            for p in parts
+        ],
+    }
+
+
+def _instrumentation_rows(
+    records: list[tuple[int, str]], files: dict[int, str], source: str
+) -> dict[str, list[Any]]:
+    """As :func:`_instrumentation`, record by record: the first bad record is the one named."""
+    rows = []
+    lines_of: dict[int, int] = {}
+    for line_number, line in records:
+        f = _fields(line_number, line, "INSTRUMENTATION", _INSTRUMENTATION_FIELDS, source)
+        number = _field_count(f, 2, "channel number", line_number, source)
+        if number in lines_of:
+            raise ValueError(
+                f"{source}, line {line_number}: channel {number} again (its first "
+                f"INSTRUMENTATION record is on line {lines_of[number]}): a channel is one record"
+            )
+        lines_of[number] = line_number
+        rows.append(
+            (
+                number,
+                _field_count(f, 1, "vehicle number", line_number, source),
+                f[2].strip(),
+                f[4].strip(),
+                f[5].strip(),
+                f[7].strip(),
+                f[19].strip(),
+                files.get(number),
+                line_number,
+                "|".join(f[20:]).strip(),
+            )
+        )
+    return dict(zip(_CHANNEL_COLUMNS, map(list, zip(*rows))))
+
+
+def _channel_frame(columns: dict[str, list[Any]]) -> pd.DataFrame:
+    """The channel table: each column of the dtype pandas infers for it, ``file`` of objects.
+
+    Built from arrays, not from a Series a column: a frame of Series aligns their
+    indexes (a union and a reindex, most of the cost of a table of a few hundred rows).
+    The dtypes are those ``pd.Series(column)`` gives: int64 for the numbers (uint64 or
+    object when one is beyond int64, which only inference says), and pandas' string
+    dtype for the text, as pandas and its options infer it (``str`` in pandas 3, object
+    before), taken from the first text column.
+    """
+    text = pd.Series(columns["sensor"]).dtype
+    arrays: dict[str, Any] = {}
+    for name, values in columns.items():
+        if name == "file":  # names and None: objects, as they always were
+            arrays[name] = pd.Series(values, dtype=object)
+        elif name in ("number", "vehicle", "ev5_line"):
+            try:
+                arrays[name] = np.array(values, dtype=np.int64)
+            except OverflowError:
+                arrays[name] = pd.Series(values)
+        else:
+            arrays[name] = pd.array(values, dtype=text)
+    return pd.DataFrame(arrays, copy=False)
+
+
 class NHTSATest:
     """An NHTSA crash test read from its EV5; channels are read on demand.
 
@@ -1310,45 +1407,16 @@ def read_nhtsa_test(path: str | os.PathLike[str]) -> NHTSATest:
         seen[vehicle.number] = line_number
 
     files = _channel_files(archive, stem, ev5_name)
-    rows = []
-    lines_of: dict[int, int] = {}
-    for line_number, line in sections["INSTRUMENTATION"]:
-        f = _fields(line_number, line, "INSTRUMENTATION", _INSTRUMENTATION_FIELDS, ev5_name)
-        number = _field_count(f, 2, "channel number", line_number, ev5_name)
-        if number in lines_of:
-            raise ValueError(
-                f"{ev5_name}, line {line_number}: channel {number} again (its first "
-                f"INSTRUMENTATION record is on line {lines_of[number]}): a channel is one record"
-            )
-        lines_of[number] = line_number
-        rows.append(
-            (
-                number,
-                _field_count(f, 1, "vehicle number", line_number, ev5_name),
-                f[2].strip(),
-                f[4].strip(),
-                f[5].strip(),
-                f[7].strip(),
-                f[19].strip(),
-                files.get(number),
-                line_number,
-                "|".join(f[20:]).strip(),
-            )
-        )
+    records = sections["INSTRUMENTATION"]
+    columns = _instrumentation(records, files, ev5_name)
     curves = test_fields[18].strip() if len(test_fields) > 18 else ""
-    if curves.isdigit() and int(curves) not in (0, len(rows)):
+    if curves.isdigit() and int(curves) not in (0, len(records)):
         raise ValueError(
             f"{ev5_name}, line {sections['TEST'][0][0]}, field 19 (TOTCRV, the number of "
             f"curves): the TEST record lists {int(curves)} channels but the EV5 holds "
-            f"{len(rows)} INSTRUMENTATION records: records are missing or added"
+            f"{len(records)} INSTRUMENTATION records: records are missing or added"
         )
-    columns = dict(zip(_CHANNEL_COLUMNS, map(list, zip(*rows))))
-    channels = pd.DataFrame(
-        {
-            name: pd.Series(values, dtype=object if name == "file" else None)
-            for name, values in columns.items()
-        }
-    )
+    channels = _channel_frame(columns)
     return NHTSATest(
         archive,
         ev5_name,
