@@ -59,6 +59,7 @@ import io
 import math
 import os
 import re
+import struct
 import threading
 import zipfile
 import zlib
@@ -238,6 +239,128 @@ def _too_big(name: str, size: int, where: object) -> ValueError:
     )
 
 
+class _Entry(NamedTuple):
+    """A member as a plain zip's central directory records it: the fields of
+    :class:`zipfile.ZipInfo` the reader uses, of the same names and values."""
+
+    filename: str
+    flag_bits: int
+    compress_type: int
+    CRC: int
+    compress_size: int
+    file_size: int
+    header_offset: int
+    extra: bytes
+
+
+# the zip records read (APPNOTE 4.3.12 and 4.3.16; zipfile's structCentralDir, structEndArchive)
+_CENTRAL_RECORD = struct.Struct("<4s4B4HL2L5H2L")
+_END_RECORD = struct.Struct("<4s4H2LH")
+_EXTRA_HEADER = struct.Struct("<HH")
+# extra fields zipfile reads past, in any Python: extended timestamp (UT), Info-ZIP Unix
+# uid/gid (ux), NTFS times; any other (zip64's 0x0001, Unicode names...) goes to zipfile
+_PLAIN_EXTRA_IDS = frozenset({0x5455, 0x7875, 0x000A})
+# zipfile's MAX_EXTRACT_VERSION: a member needing a later version is refused by zipfile
+_MAX_EXTRACT_VERSION = 63
+
+
+def _plain_central_directory(path: Path) -> list[_Entry] | None:
+    """The members of a plain zip, read from its central directory; None if it is not plain.
+
+    zipfile builds a :class:`zipfile.ZipInfo` a member, decoding every field and the
+    extra fields, some 2 us each (a test's zip holds some 180).  A plain zip -- one disk,
+    no zip64, no comment (of the zip or of a member), nothing before its first member,
+    ASCII names without NUL or backslash, extra fields only of the kinds zipfile reads
+    past, a version zipfile extracts, the central directory's records exactly filling
+    it -- gives here what zipfile gives: the same names, sizes, CRC-32, offsets, flags,
+    method and extra bytes.  Anything else (or a damaged zip) returns None: zipfile then
+    reads it as it always did, refusing it with its own words.
+    """
+    with open(path, "rb") as file:
+        size = file.seek(0, os.SEEK_END)
+        if size < _END_RECORD.size + 20:  # room for the end record and zip64's locator
+            return None
+        file.seek(size - _END_RECORD.size - 20)
+        tail = file.read()
+        if len(tail) != _END_RECORD.size + 20 or tail[:4] == b"PK\x06\x07":  # zip64
+            return None
+        (signature, disk, first_disk, on_disk, count, directory_size, directory_offset,
+         comment_length) = _END_RECORD.unpack_from(tail, 20)  # fmt: skip
+        if (
+            signature != b"PK\x05\x06"
+            or disk != 0
+            or first_disk != 0
+            or on_disk != count
+            or comment_length != 0
+            # nothing before the first member (zipfile's "concat" is 0)
+            or directory_offset + directory_size != size - _END_RECORD.size
+        ):
+            return None
+        file.seek(directory_offset)
+        directory = file.read(directory_size)
+    fields = []  # of each member: its name's bytes and the ZipInfo fields after the name
+    plain_extras = {b""}  # the extra fields seen and found plain (a zip's are often alike)
+    position = 0
+    for _ in range(count):
+        if position + _CENTRAL_RECORD.size > directory_size:
+            return None
+        (signature, _, _, version, _, flags, method, _, _, crc, packed, unpacked, name_length,
+         extra_length, member_comment_length, _, _, _, offset) = _CENTRAL_RECORD.unpack_from(
+            directory, position
+        )  # fmt: skip
+        start = position + _CENTRAL_RECORD.size
+        position = start + name_length + extra_length + member_comment_length
+        if (
+            signature != b"PK\x01\x02"
+            or position > directory_size
+            or member_comment_length != 0
+            or version > _MAX_EXTRACT_VERSION
+        ):
+            return None
+        extra = directory[start + name_length : start + name_length + extra_length]
+        if extra not in plain_extras:
+            if not _plain_extra(extra):
+                return None
+            plain_extras.add(extra)
+        fields.append(
+            (
+                directory[start : start + name_length],
+                flags,
+                method,
+                crc,
+                packed,
+                unpacked,
+                offset,
+                extra,
+            )
+        )
+    if position != directory_size:
+        return None
+    names = b"\x00".join(f[0] for f in fields)
+    # cp437 and UTF-8 read ASCII alike; zipfile cuts a name at NUL, and on Windows turns
+    # backslashes into slashes
+    if not names.isascii() or names.count(b"\x00") != count - 1 or b"\\" in names:
+        return None
+    # tuple.__new__ builds each named tuple in C (its __new__ is Python, 0.2 us a member)
+    return [
+        tuple.__new__(_Entry, (name, *f[1:]))
+        for name, f in zip(names.decode("ascii").split("\x00"), fields)
+    ]
+
+
+def _plain_extra(extra: bytes) -> bool:
+    """Whether an extra field is whole records of the kinds zipfile reads past."""
+    position = 0
+    while position < len(extra):
+        if position + 4 > len(extra):
+            return False
+        kind, length = _EXTRA_HEADER.unpack_from(extra, position)
+        position += 4 + length
+        if kind not in _PLAIN_EXTRA_IDS or position > len(extra):
+            return False
+    return True
+
+
 class _Archive:
     """The files of a test: a zip or a folder, by base name, read within the declared limits."""
 
@@ -245,16 +368,21 @@ class _Archive:
         self.path = path
         self.is_zip = path.is_file()
         if self.is_zip:
-            try:
-                with zipfile.ZipFile(path) as archive:
-                    infos = [i for i in archive.infolist() if not i.filename.endswith("/")]
-            except _ZIP_ERRORS as exc:
-                raise ValueError(
-                    f"{path} is not a zip archive or a folder of NHTSA test files "
-                    f"({type(exc).__name__}: {_excerpt(str(exc))})"
-                ) from None
+            infos: list[zipfile.ZipInfo] | list[_Entry] | None = _plain_central_directory(path)
+            if infos is None:  # anything unusual: zipfile reads it (or says what is wrong)
+                try:
+                    with zipfile.ZipFile(path) as archive:
+                        infos = archive.infolist()
+                except _ZIP_ERRORS as exc:
+                    raise ValueError(
+                        f"{path} is not a zip archive or a folder of NHTSA test files "
+                        f"({type(exc).__name__}: {_excerpt(str(exc))})"
+                    ) from None
+            infos = [info for info in infos if not info.filename.endswith("/")]
             members = [info.filename for info in infos]
-            self._infos = {info.filename: info for info in infos}
+            self._infos: dict[str, zipfile.ZipInfo | _Entry] = {
+                info.filename: info for info in infos
+            }
         elif path.is_dir():
             members = sorted(p.name for p in path.iterdir() if p.is_file())
         else:
