@@ -264,7 +264,7 @@ _PLAIN_EXTRA_IDS = frozenset({0x5455, 0x7875, 0x000A})
 _MAX_EXTRACT_VERSION = 63
 
 
-def _plain_central_directory(path: Path) -> list[_Entry] | None:
+def _plain_central_directory(path: Path) -> list[zipfile.ZipInfo | _Entry] | None:
     """The members of a plain zip, read from its central directory; None if it is not plain.
 
     zipfile builds a :class:`zipfile.ZipInfo` a member, decoding every field and the
@@ -276,7 +276,7 @@ def _plain_central_directory(path: Path) -> list[_Entry] | None:
     method and extra bytes.  Anything else (or a damaged zip) returns None: zipfile then
     reads it as it always did, refusing it with its own words.
     """
-    with open(path, "rb") as file:
+    with open(os.fspath(path), "rb") as file:  # an error names the file as zipfile's does
         size = file.seek(0, os.SEEK_END)
         if size < _END_RECORD.size + 20:  # room for the end record and zip64's locator
             return None
@@ -368,16 +368,16 @@ class _Archive:
         self.path = path
         self.is_zip = path.is_file()
         if self.is_zip:
-            infos: list[zipfile.ZipInfo] | list[_Entry] | None = _plain_central_directory(path)
-            if infos is None:  # anything unusual: zipfile reads it (or says what is wrong)
-                try:
+            try:
+                infos = _plain_central_directory(path)
+                if infos is None:  # anything unusual: zipfile reads it (or says what is wrong)
                     with zipfile.ZipFile(path) as archive:
-                        infos = archive.infolist()
-                except _ZIP_ERRORS as exc:
-                    raise ValueError(
-                        f"{path} is not a zip archive or a folder of NHTSA test files "
-                        f"({type(exc).__name__}: {_excerpt(str(exc))})"
-                    ) from None
+                        infos = list(archive.infolist())
+            except _ZIP_ERRORS as exc:
+                raise ValueError(
+                    f"{path} is not a zip archive or a folder of NHTSA test files "
+                    f"({type(exc).__name__}: {_excerpt(str(exc))})"
+                ) from None
             infos = [info for info in infos if not info.filename.endswith("/")]
             members = [info.filename for info in infos]
             self._infos: dict[str, zipfile.ZipInfo | _Entry] = {
