@@ -393,6 +393,10 @@ class _Archive:
                 f"test may have (crashmodel.nhtsa.MAX_MEMBERS)"
             )
         self.members: dict[str, str] = {}
+        if "/" not in "".join(members) and len(set(map(str.lower, members))) == len(members):
+            # the common case, one folder and no two names alike, in two passes of builtins
+            self.members = dict(zip(members, members))
+            return
         seen: dict[str, str] = {}
         for member in members:
             base = member.rsplit("/", 1)[-1]
@@ -524,9 +528,12 @@ def _lines(text: str, name: str) -> list[str]:
     lines = text.split("\n")
     if lines and lines[-1] == "":
         lines.pop()
-    for line_number, line in enumerate(lines, start=1):
-        if len(line) > MAX_LINE_BYTES:
-            raise _long_line(name, line_number, line)
+    if lines and max(map(len, lines)) > MAX_LINE_BYTES:  # one pass; then find the first
+        for line_number, line in enumerate(lines, start=1):
+            if len(line) > MAX_LINE_BYTES:
+                raise _long_line(name, line_number, line)
+    if "\r" not in text:
+        return lines
     return [line.removesuffix("\r") for line in lines]
 
 
@@ -737,19 +744,51 @@ def _instrumentation(
     """The INSTRUMENTATION records as the channel table's columns (see :class:`NHTSATest`).
 
     Read column by column, each column in one pass of a builtin: an EV5 has hundreds of
-    records, and the calls per record and field cost more than the fields.  Each record is
-    split once into at most 21 parts (the 21st is then the fields after the 20th joined by
-    ``|``: the comment).  A record with fewer than 20 fields, a channel or vehicle number
-    that is not an integer 0 or more, or a channel listed twice sends the records through
-    :func:`_instrumentation_rows`, record by record, which raises naming the first bad one.
+    records, and the calls per record and field cost more than the fields.  When every
+    record has as many fields, 20 or 21 (a comment), the records are joined, a marker
+    field between two, and split on ``|`` at once: a column is then every so many fields.
+    Otherwise each record is split into at most 21 parts (the 21st the fields after the
+    20th joined by ``|``: the comment).  A record with fewer than 20 fields, a channel or
+    vehicle number that is not an integer 0 or more, or a channel listed twice sends the
+    records through :func:`_instrumentation_rows`, record by record, which raises naming
+    the first bad one.
     """
-    parts = [line.split("|", _INSTRUMENTATION_FIELDS) for _, line in records]
-    if min(map(len, parts)) < _INSTRUMENTATION_FIELDS:
-        return _instrumentation_rows(records, files, source)
-    fields = list(zip(*parts))  # the first 20 fields of every record (zip stops there)
+    lines = [line for _, line in records]
+    width = lines[0].count("|") + 1  # the first record's fields
+    stride = width + 1
+    fields = "|\n|".join(lines).split("|")
+    # a line holds no newline: the fields "\n" are the n - 1 markers, and when every
+    # stride-th field is one, every record has the first record's width
+    if (
+        width in (_INSTRUMENTATION_FIELDS, _INSTRUMENTATION_FIELDS + 1)
+        and len(fields) == len(lines) * stride - 1
+        and fields[width::stride].count("\n") == len(lines) - 1
+    ):
+
+        def column(index: int) -> Sequence[str]:
+            return fields[index::stride]
+
+        comments = (
+            list(map(str.strip, column(_INSTRUMENTATION_FIELDS)))
+            if width > _INSTRUMENTATION_FIELDS
+            else [""] * len(lines)
+        )
+    else:
+        parts = [line.split("|", _INSTRUMENTATION_FIELDS) for line in lines]
+        if min(map(len, parts)) < _INSTRUMENTATION_FIELDS:
+            return _instrumentation_rows(records, files, source)
+        split = list(zip(*parts))  # the first 20 fields of every record (zip stops there)
+
+        def column(index: int) -> Sequence[str]:
+            return split[index]
+
+        comments = [
+            p[_INSTRUMENTATION_FIELDS].strip() if len(p) > _INSTRUMENTATION_FIELDS else ""
+            for p in parts
+        ]
     try:
-        numbers = list(map(int, map(str.strip, fields[1])))
-        vehicles = list(map(int, map(str.strip, fields[0])))
+        numbers = list(map(int, map(str.strip, column(1))))
+        vehicles = list(map(int, map(str.strip, column(0))))
     except ValueError:
         return _instrumentation_rows(records, files, source)
     if min(numbers) < 0 or min(vehicles) < 0 or len(set(numbers)) < len(numbers):
@@ -757,17 +796,14 @@ def _instrumentation(
     return {
         "number": numbers,
         "vehicle": vehicles,
-        "sensor": list(map(str.strip, fields[2])),
-        "location": list(map(str.strip, fields[4])),
-        "axis": list(map(str.strip, fields[5])),
-        "units": list(map(str.strip, fields[7])),
-        "description": list(map(str.strip, fields[19])),
+        "sensor": list(map(str.strip, column(2))),
+        "location": list(map(str.strip, column(4))),
+        "axis": list(map(str.strip, column(5))),
+        "units": list(map(str.strip, column(7))),
+        "description": list(map(str.strip, column(19))),
         "file": list(map(files.get, numbers)),
         "ev5_line": [line_number for line_number, _ in records],
-        "comment": [
-            p[_INSTRUMENTATION_FIELDS].strip() if len(p) > _INSTRUMENTATION_FIELDS else ""
-            for p in parts
-        ],
+        "comment": comments,
     }
 
 

@@ -272,9 +272,17 @@ COMMENTED = [
 ]
 
 
-@pytest.mark.parametrize("ev5", ["shipped", "commented"])
+ALL_COMMENTED = [
+    channel_record(1, 1, "AC", "FLLR", "XG", "G'S", "LEFT X", comment=" NO COMMENTS "),
+    channel_record(2, 0, "LC", "LC01", "XG", "NWT", "A-01 Fx", comment="GAIN | 2"),
+]
+
+
+@pytest.mark.parametrize("ev5", ["shipped", "commented", "all commented"])
 def test_the_columns_are_the_records_read_one_by_one(ev5):
-    text = _shipped_ev5() if ev5 == "shipped" else _ev5(COMMENTED)
+    # the shipped EV5: records of 20 fields; then records of 21 and 20, and of 21 and 22
+    texts = {"commented": _ev5(COMMENTED), "all commented": _ev5(ALL_COMMENTED)}
+    text = _shipped_ev5() if ev5 == "shipped" else texts[ev5]
     records = _records(text)
     files = {1: "v99999.001", 93: "v10146.093"}
     columns = nhtsa._instrumentation(records, files, "v99999.EV5")
@@ -282,6 +290,13 @@ def test_the_columns_are_the_records_read_one_by_one(ev5):
     if ev5 == "commented":
         assert columns["comment"] == ["NO | COMMENTS", "", ""]
         assert columns["description"][0] == "LEFT X" and columns["sensor"][2] == "LC"
+    if ev5 == "all commented":
+        assert columns["comment"] == ["NO COMMENTS", "GAIN | 2"]
+    uniform = [
+        channel_record(n, 1, "AC", "FLLR", "XG", "G'S", f"X{n}", comment=f"C{n}") for n in (1, 2)
+    ]
+    columns = nhtsa._instrumentation(_records(_ev5(uniform)), {}, "v99999.EV5")
+    assert columns["comment"] == ["C1", "C2"] and columns["description"] == ["X1", "X2"]
 
 
 @pytest.mark.parametrize(
@@ -392,3 +407,23 @@ def test_the_channel_table_is_the_frame_of_one_series_a_column(tmp_path, case, i
         assert channels["number"].dtype == np.uint64 and channels["vehicle"].dtype == object
     if infer is False:
         assert channels["sensor"].dtype == object
+
+
+def test_records_of_unequal_widths_are_read_each_by_its_own(tmp_path):
+    # 20, 23 and 17 fields: as many as three records of 20, and with the three records
+    # joined, the columns of the first record's width would hold numbers where the
+    # channel and vehicle numbers are looked for; but the third record is short
+    records = [
+        channel_record(1, 1, "AC", "FLLR", "XG", "G'S", "X"),
+        channel_record(2, 1, "AC", "FLRR", "XG", "G'S", "Y", comment="7|8|9"),
+        "|".join(channel_record(3, 1, "AC", "FLRR", "XG", "G'S", "W").split("|")[:17]),
+    ]
+    write_test(tmp_path, _ev5(records), {})
+    with pytest.raises(
+        ValueError,
+        match=r"v99999.EV5, line 10: truncated INSTRUMENTATION record: expected at least "
+        r"20 '\|'-separated fields, got 17",
+    ):
+        cm.read_nhtsa_test(tmp_path)
+    columns = nhtsa._instrumentation(_records(_ev5(records[:2])), {}, "v99999.EV5")
+    assert columns["comment"] == ["", "7|8|9"] and columns["description"] == ["X", "Y"]
