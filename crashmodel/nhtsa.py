@@ -254,7 +254,6 @@ class _Entry(NamedTuple):
 
 
 # the zip records read (APPNOTE 4.3.12 and 4.3.16; zipfile's structCentralDir, structEndArchive)
-_CENTRAL_RECORD = struct.Struct("<4s4B4HL2L5H2L")
 _END_RECORD = struct.Struct("<4s4H2LH")
 _EXTRA_HEADER = struct.Struct("<HH")
 # extra fields zipfile reads past, in any Python: extended timestamp (UT), Info-ZIP Unix
@@ -298,54 +297,85 @@ def _plain_central_directory(path: Path) -> list[zipfile.ZipInfo | _Entry] | Non
             return None
         file.seek(directory_offset)
         directory = file.read(directory_size)
-    fields = []  # of each member: its name's bytes and the ZipInfo fields after the name
-    plain_extras = {b""}  # the extra fields seen and found plain (a zip's are often alike)
+    if count == 0:
+        return None
+    records = _uniform_records(directory, count) or _records(directory, count)
+    if records is None:
+        return None
+    (signatures, versions, flags, methods, crcs, packed, unpacked, _, _, comment_lengths,
+     offsets, names, extras) = zip(*records)  # fmt: skip
+    every_name = b"\x00".join(names)
+    if (
+        signatures.count(b"PK\x01\x02") != count
+        or max(versions) > _MAX_EXTRACT_VERSION
+        or max(comment_lengths) != 0
+        or not all(map(_plain_extra, set(extras)))  # a zip's extra fields are often alike
+        # cp437 and UTF-8 read ASCII alike; zipfile cuts a name at NUL, and on Windows
+        # turns backslashes into slashes
+        or not every_name.isascii()
+        or every_name.count(b"\x00") != count - 1
+        or b"\\" in every_name
+    ):
+        return None
+    fields = zip(
+        every_name.decode("ascii").split("\x00"),
+        flags,
+        methods,
+        crcs,
+        packed,
+        unpacked,
+        offsets,
+        extras,
+    )
+    # tuple.__new__ builds each named tuple in C (its __new__ is Python, 0.2 us a member)
+    return [tuple.__new__(_Entry, member) for member in fields]
+
+
+# a central directory record's fields read (zipfile's structCentralDir, the rest skipped):
+# signature, extract version, flags, method, CRC-32, compressed size, size, the lengths of
+# the name, the extra field and the comment, the local header's offset
+_CENTRAL_FIELDS = "<4s2xBxHH4xLLLHHH8xL"
+_CENTRAL_RECORD = struct.Struct(_CENTRAL_FIELDS)
+
+
+def _uniform_records(directory: bytes, count: int) -> list[tuple[Any, ...]] | None:
+    """The central directory's records when all have the first one's name, extra field
+    and comment lengths (a test's members: ``vNNNNN.CCC`` alike): one call of
+    :meth:`struct.Struct.iter_unpack`, each record's fields, then its name and extra
+    field; None when they have not."""
+    if len(directory) < _CENTRAL_RECORD.size:
+        return None
+    lengths = _CENTRAL_RECORD.unpack_from(directory)[7:10]
+    stride = _CENTRAL_RECORD.size + sum(lengths)
+    if stride * count != len(directory):
+        return None
+    name_length, extra_length, comment_length = lengths
+    layout = struct.Struct(f"{_CENTRAL_FIELDS}{name_length}s{extra_length}s{comment_length}x")
+    records = list(layout.iter_unpack(directory))
+    # each record read where the ones before it end: its lengths must be the first's
+    if [record[7:10] for record in records].count(lengths) != count:
+        return None
+    return records
+
+
+def _records(directory: bytes, count: int) -> list[tuple[Any, ...]] | None:
+    """As :func:`_uniform_records`, one record after the other, of any lengths; None if
+    the ``count`` records do not fill the directory exactly."""
+    records = []
     position = 0
     for _ in range(count):
-        if position + _CENTRAL_RECORD.size > directory_size:
+        if position + _CENTRAL_RECORD.size > len(directory):
             return None
-        (signature, _, _, version, _, flags, method, _, _, crc, packed, unpacked, name_length,
-         extra_length, member_comment_length, _, _, _, offset) = _CENTRAL_RECORD.unpack_from(
-            directory, position
-        )  # fmt: skip
+        fields = _CENTRAL_RECORD.unpack_from(directory, position)
+        name_length, extra_length, comment_length = fields[7:10]
         start = position + _CENTRAL_RECORD.size
-        position = start + name_length + extra_length + member_comment_length
-        if (
-            signature != b"PK\x01\x02"
-            or position > directory_size
-            or member_comment_length != 0
-            or version > _MAX_EXTRACT_VERSION
-        ):
-            return None
+        position = start + name_length + extra_length + comment_length
+        name = directory[start : start + name_length]
         extra = directory[start + name_length : start + name_length + extra_length]
-        if extra not in plain_extras:
-            if not _plain_extra(extra):
-                return None
-            plain_extras.add(extra)
-        fields.append(
-            (
-                directory[start : start + name_length],
-                flags,
-                method,
-                crc,
-                packed,
-                unpacked,
-                offset,
-                extra,
-            )
-        )
-    if position != directory_size:
+        records.append((*fields, name, extra))
+    if position != len(directory):
         return None
-    names = b"\x00".join(f[0] for f in fields)
-    # cp437 and UTF-8 read ASCII alike; zipfile cuts a name at NUL, and on Windows turns
-    # backslashes into slashes
-    if not names.isascii() or names.count(b"\x00") != count - 1 or b"\\" in names:
-        return None
-    # tuple.__new__ builds each named tuple in C (its __new__ is Python, 0.2 us a member)
-    return [
-        tuple.__new__(_Entry, (name, *f[1:]))
-        for name, f in zip(names.decode("ascii").split("\x00"), fields)
-    ]
+    return records
 
 
 def _plain_extra(extra: bytes) -> bool:

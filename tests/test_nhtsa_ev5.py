@@ -92,7 +92,10 @@ def _written(tmp_path):
 # the central directory
 
 
-@pytest.mark.parametrize("kind", ["shipped", "written", "subfolder", "descriptors", "extras"])
+KINDS = ["shipped", "written", "subfolder", "descriptors", "extras", "names of three lengths"]
+
+
+@pytest.mark.parametrize("kind", KINDS)
 def test_a_plain_zip_s_directory_is_the_one_zipfile_reads(tmp_path, kind):
     if kind == "shipped":
         path = SHIPPED  # Info-ZIP's extra fields (UT and ux) on every member
@@ -103,6 +106,9 @@ def test_a_plain_zip_s_directory_is_the_one_zipfile_reads(tmp_path, kind):
         path = _zip(tmp_path / "sub.zip", members)
     elif kind == "descriptors":  # sizes and CRC after each member; the directory says them too
         path = _zip(tmp_path / "descriptors.zip", _members(), stream=True)
+    elif kind == "names of three lengths":  # 10, 8, 10 and 12: four records of the first's
+        members = {**_members(), "a1234567": b"x", "b12345678901": b"y"}
+        path = _zip(tmp_path / "lengths.zip", dict(sorted(members.items(), key=_longest_last)))
     else:  # NTFS times and an empty extended timestamp, whole records of the plain kinds
         extra = struct.pack("<HH", 0x000A, 4) + b"abcd" + struct.pack("<HH", 0x5455, 0)
         path = _zip(tmp_path / "extras.zip", _members(), extra=extra)
@@ -113,6 +119,10 @@ def test_a_plain_zip_s_directory_is_the_one_zipfile_reads(tmp_path, kind):
         assert all(info[1] & 0x8 for info in _infos(plain))
     if kind != "shipped":
         assert cm.read_nhtsa_test(path).signals([1])[1].shape[0] == 1
+
+
+def _longest_last(item):
+    return {10: 0, 8: 1, 12: 3}.get(len(item[0]), 2)
 
 
 def _patch(data, offset, fmt, value):
@@ -181,6 +191,14 @@ def _unusual(tmp_path, case):
         _patch(data, _first_central(data) + 6, "<B", 64)
     elif case == "record past the directory":
         _patch(data, _first_central(data) + 28, "<H", 1000)  # its name's length
+    elif case == "empty after a stub":  # no members, and 20 bytes before the end record
+        data = bytearray(_zip(path, {}).read_bytes())
+        _patch(data, _end(data) + 16, "<L", 20)
+        data[:0] = b"#" * 20
+    elif case == "short directory":  # the end record names the directory's last 10 bytes
+        size, offset = struct.unpack_from("<LL", data, _end(data) + 12)
+        _patch(data, _end(data) + 12, "<L", 10)
+        _patch(data, _end(data) + 16, "<L", offset + size - 10)
     elif case == "truncated":
         del data[_first_central(data) + 10 : _first_central(data) + 20]
     else:
@@ -223,6 +241,8 @@ UNUSUAL = [
     "bad magic",
     "future version",
     "record past the directory",
+    "short directory",
+    "empty after a stub",
     "truncated",
 ]
 
@@ -246,7 +266,7 @@ def test_the_unusual_zips_read_or_fail_as_zipfile_says(tmp_path):
     assert "BadZipFile: 'Bad magic number for central directory" in said["bad magic"]
     assert "NotImplementedError: 'zip file version 6.4" in said["future version"]
     assert "BadZipFile: 'File is not a zip file" in said["not a zip"]
-    assert "found none" in said["empty"][1]
+    assert "found none" in said["empty"][1] and "found none" in said["empty after a stub"][1]
     assert list(said["non-ascii name"][0]) == ["v99999.EV5", "v99999.001"]
     assert "zz" in said["nul in name"][0] and said["comment past the end"][2:] == (99999, 1)
 
