@@ -638,7 +638,8 @@ def _sections(lines: list[str], source: str) -> dict[str, list[tuple[int, str]]]
     sections: dict[str, list[tuple[int, str]]] = {}
     current = None
     for line_number, line in enumerate(lines, start=1):
-        heading = _heading(line)
+        # the call only for a line that may be one (hundreds of records are not)
+        heading = _heading(line) if line.startswith("---") else None
         if heading is not None:
             current = heading
             sections.setdefault(current, [])
@@ -1508,11 +1509,12 @@ def _channel_files(archive: _Archive, stem: str, source: str) -> dict[int, str]:
     """Channel number -> file name of the files ``{stem}.NNN`` (the stem's case may differ)."""
     files: dict[int, str] = {}
     others: Counter[str] = Counter()
+    lowered = stem.lower()
     for name in archive.members:
         base, _, extension = name.rpartition(".")
         if not (base and extension.isdigit() and extension.isascii()):
             continue
-        if base.lower() == stem.lower():
+        if base.lower() == lowered:
             number = int(extension)
             if number in files:
                 raise ValueError(
