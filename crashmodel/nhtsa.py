@@ -263,7 +263,7 @@ _PLAIN_EXTRA_IDS = frozenset({0x5455, 0x7875, 0x000A})
 _MAX_EXTRACT_VERSION = 63
 
 
-def _plain_central_directory(path: Path) -> list[zipfile.ZipInfo | _Entry] | None:
+def _plain_central_directory(path: Path) -> list[_Entry] | None:
     """The members of a plain zip, read from its central directory; None if it is not plain.
 
     zipfile builds a :class:`zipfile.ZipInfo` a member, decoding every field and the
@@ -273,7 +273,9 @@ def _plain_central_directory(path: Path) -> list[zipfile.ZipInfo | _Entry] | Non
     past, a version zipfile extracts, the central directory's records exactly filling
     it -- gives here what zipfile gives: the same names, sizes, CRC-32, offsets, flags,
     method and extra bytes.  Anything else (or a damaged zip) returns None: zipfile then
-    reads it as it always did, refusing it with its own words.
+    reads it as it always did, refusing it with its own words.  The flags are read as
+    they are, as zipfile reads them: an encrypted member, or one followed by a data
+    descriptor, is then read as before (:meth:`_Archive.each`).
     """
     with open(os.fspath(path), "rb") as file:  # an error names the file as zipfile's does
         size = file.seek(0, os.SEEK_END)
@@ -399,10 +401,11 @@ class _Archive:
         self.is_zip = path.is_file()
         if self.is_zip:
             try:
+                infos: Sequence[zipfile.ZipInfo | _Entry] | None
                 infos = _plain_central_directory(path)
                 if infos is None:  # anything unusual: zipfile reads it (or says what is wrong)
                     with zipfile.ZipFile(path) as archive:
-                        infos = list(archive.infolist())
+                        infos = archive.infolist()
             except _ZIP_ERRORS as exc:
                 raise ValueError(
                     f"{path} is not a zip archive or a folder of NHTSA test files "
@@ -638,8 +641,7 @@ def _sections(lines: list[str], source: str) -> dict[str, list[tuple[int, str]]]
     sections: dict[str, list[tuple[int, str]]] = {}
     current = None
     for line_number, line in enumerate(lines, start=1):
-        # the call only for a line that may be one (hundreds of records are not)
-        heading = _heading(line) if line.startswith("---") else None
+        heading = _heading(line)
         if heading is not None:
             current = heading
             sections.setdefault(current, [])

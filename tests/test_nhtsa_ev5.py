@@ -213,11 +213,12 @@ def _outcome(path):
         archive = nhtsa._Archive(path)
     except ValueError as error:
         return str(error)
+    members = list(archive.members.items())  # in the zip's order
     try:
         test = cm.read_nhtsa_test(path)
     except ValueError as error:
-        return archive.members, str(error)
-    return archive.members, _infos(archive._infos.values()), test.number, len(test.channels)
+        return members, str(error)
+    return members, _infos(archive._infos.values()), test.number, len(test.channels)
 
 
 UNUSUAL = [
@@ -267,8 +268,8 @@ def test_the_unusual_zips_read_or_fail_as_zipfile_says(tmp_path):
     assert "NotImplementedError: 'zip file version 6.4" in said["future version"]
     assert "BadZipFile: 'File is not a zip file" in said["not a zip"]
     assert "found none" in said["empty"][1] and "found none" in said["empty after a stub"][1]
-    assert list(said["non-ascii name"][0]) == ["v99999.EV5", "v99999.001"]
-    assert "zz" in said["nul in name"][0] and said["comment past the end"][2:] == (99999, 1)
+    assert [base for base, _ in said["non-ascii name"][0]] == ["v99999.EV5", "v99999.001"]
+    assert ("zz", "zz") in said["nul in name"][0] and said["comment past the end"][2:] == (99999, 1)
 
 
 # ----------------------------------------------------------------------
