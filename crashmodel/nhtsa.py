@@ -638,15 +638,21 @@ def _heading(line: str) -> str | None:
 
 
 def _sections(lines: list[str], source: str) -> dict[str, list[tuple[int, str]]]:
+    # the headings first (lines of "---..."), then each heading's lines at once: its
+    # records are the lines up to the next heading that are not blank, numbered from 1
     sections: dict[str, list[tuple[int, str]]] = {}
-    current = None
-    for line_number, line in enumerate(lines, start=1):
-        heading = _heading(line)
-        if heading is not None:
-            current = heading
-            sections.setdefault(current, [])
-        elif current is not None and line.strip():
-            sections[current].append((line_number, line))
+    headings = [
+        (index, heading)
+        for index in [k for k, line in enumerate(lines) if line[:3] == "---"]
+        if (heading := _heading(lines[index])) is not None
+    ]
+    for (index, heading), (end, _) in zip(headings, [*headings[1:], (len(lines), "")]):
+        records = sections.setdefault(heading, [])  # a heading again adds to its records
+        chunk = lines[index + 1 : end]
+        if "" in map(str.strip, chunk):
+            records.extend((n, line) for n, line in enumerate(chunk, index + 2) if line.strip())
+        else:
+            records.extend(enumerate(chunk, index + 2))
     for required in ("TEST", "VEHICLE", "INSTRUMENTATION"):
         if not sections.get(required):
             raise ValueError(

@@ -448,3 +448,28 @@ def test_records_of_unequal_widths_are_read_each_by_its_own(tmp_path):
         cm.read_nhtsa_test(tmp_path)
     columns = nhtsa._instrumentation(_records(_ev5(records[:2])), {}, "v99999.EV5")
     assert columns["comment"] == ["", "7|8|9"] and columns["description"] == ["X", "Y"]
+
+
+def test_the_sections_are_the_non_blank_lines_under_each_heading():
+    lines = [
+        "# a comment before the first heading",  # 1: in no section
+        "----- TEST -----",
+        "T",
+        "",
+        "----- INSTRUMENTATION -----",  # 5
+        "A",
+        "   ",  # blank: not a record
+        "B",
+        "--- VEHICLE ---",
+        "V",  # 10
+        "-- not a heading",
+        "---INSTRUMENTATION---",  # the heading again: its records add to the first's
+        "C",
+        "----- END -----",
+    ]
+    assert nhtsa._sections(lines, "v99999.EV5") == {
+        "TEST": [(3, "T")],
+        "INSTRUMENTATION": [(6, "A"), (8, "B"), (13, "C")],
+        "VEHICLE": [(10, "V"), (11, "-- not a heading")],
+        "END": [],
+    }
