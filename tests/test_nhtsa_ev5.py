@@ -383,7 +383,8 @@ def _channel_files(path):
 
 
 def _inferring(infer):
-    """pandas' options as given (None: as they are); pandas 2.0 has no string inference."""
+    """pandas' options as given (None: as they are; False: text as objects, pandas 3's
+    option, which pandas 2.0 has not; True is left out: pandas 2.1 and 2.2 need pyarrow)."""
     if infer is None:
         return contextlib.nullcontext()
     return pd.option_context("future.infer_string", infer)
@@ -399,7 +400,7 @@ def _has_string_option():
     return True
 
 
-@pytest.mark.parametrize("infer", [None, True, False] if _has_string_option() else [None])
+@pytest.mark.parametrize("infer", [None, False] if _has_string_option() else [None])
 @pytest.mark.parametrize("case", ["shipped", "written", "commented", "large numbers"])
 def test_the_channel_table_is_the_frame_of_one_series_a_column(tmp_path, case, infer):
     if case == "shipped":
