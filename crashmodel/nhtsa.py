@@ -886,9 +886,9 @@ def _channel_frame(columns: dict[str, list[Any]]) -> pd.DataFrame:
     The dtypes are those ``pd.Series(column)`` gives: int64 for the numbers (uint64 or
     object when one is beyond int64, which only inference says), and pandas' string
     dtype for the text, as pandas and its options infer it (``str`` in pandas 3, object
-    before), taken from the first text column.
+    before), taken from the first text value (strings, all of them: one is enough).
     """
-    text = pd.Series(columns["sensor"]).dtype
+    text = pd.Series(columns["sensor"][:1]).dtype
     arrays: dict[str, Any] = {}
     for name, values in columns.items():
         if name == "file":  # names and None: objects, as they always were
