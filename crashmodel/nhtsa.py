@@ -59,6 +59,7 @@ import io
 import math
 import os
 import re
+import struct
 import threading
 import zipfile
 import zlib
@@ -238,6 +239,160 @@ def _too_big(name: str, size: int, where: object) -> ValueError:
     )
 
 
+class _Entry(NamedTuple):
+    """A member as a plain zip's central directory records it: the fields of
+    :class:`zipfile.ZipInfo` the reader uses, of the same names and values."""
+
+    filename: str
+    flag_bits: int
+    compress_type: int
+    CRC: int
+    compress_size: int
+    file_size: int
+    header_offset: int
+    extra: bytes
+
+
+# the zip records read (APPNOTE 4.3.12 and 4.3.16; zipfile's structCentralDir, structEndArchive)
+_END_RECORD = struct.Struct("<4s4H2LH")
+_EXTRA_HEADER = struct.Struct("<HH")
+# extra fields zipfile reads past, in any Python: extended timestamp (UT), Info-ZIP Unix
+# uid/gid (ux), NTFS times; any other (zip64's 0x0001, Unicode names...) goes to zipfile
+_PLAIN_EXTRA_IDS = frozenset({0x5455, 0x7875, 0x000A})
+# zipfile's MAX_EXTRACT_VERSION: a member needing a later version is refused by zipfile
+_MAX_EXTRACT_VERSION = 63
+
+
+def _plain_central_directory(path: Path) -> list[_Entry] | None:
+    """The members of a plain zip, read from its central directory; None if it is not plain.
+
+    zipfile builds a :class:`zipfile.ZipInfo` a member, decoding every field and the
+    extra fields, some 2 us each (a test's zip holds some 180).  A plain zip -- one disk,
+    no zip64, no comment (of the zip or of a member), nothing before its first member,
+    ASCII names without NUL or backslash, extra fields only of the kinds zipfile reads
+    past, a version zipfile extracts, the central directory's records exactly filling
+    it -- gives here what zipfile gives: the same names, sizes, CRC-32, offsets, flags,
+    method and extra bytes.  Anything else (or a damaged zip) returns None: zipfile then
+    reads it as it always did, refusing it with its own words.  The flags are read as
+    they are, as zipfile reads them: an encrypted member, or one followed by a data
+    descriptor, is then read as before (:meth:`_Archive.each`).
+    """
+    with open(os.fspath(path), "rb") as file:  # an error names the file as zipfile's does
+        size = file.seek(0, os.SEEK_END)
+        if size < _END_RECORD.size + 20:  # room for the end record and zip64's locator
+            return None
+        file.seek(size - _END_RECORD.size - 20)
+        tail = file.read()
+        if len(tail) != _END_RECORD.size + 20 or tail[:4] == b"PK\x06\x07":  # zip64
+            return None
+        (signature, disk, first_disk, on_disk, count, directory_size, directory_offset,
+         comment_length) = _END_RECORD.unpack_from(tail, 20)  # fmt: skip
+        if (
+            signature != b"PK\x05\x06"
+            or disk != 0
+            or first_disk != 0
+            or on_disk != count
+            or comment_length != 0
+            # nothing before the first member (zipfile's "concat" is 0)
+            or directory_offset + directory_size != size - _END_RECORD.size
+        ):
+            return None
+        file.seek(directory_offset)
+        directory = file.read(directory_size)
+    if count == 0:
+        return None
+    records = _uniform_records(directory, count) or _records(directory, count)
+    if records is None:
+        return None
+    (signatures, versions, flags, methods, crcs, packed, unpacked, _, _, comment_lengths,
+     offsets, names, extras) = zip(*records)  # fmt: skip
+    every_name = b"\x00".join(names)
+    if (
+        signatures.count(b"PK\x01\x02") != count
+        or max(versions) > _MAX_EXTRACT_VERSION
+        or max(comment_lengths) != 0
+        or not all(map(_plain_extra, set(extras)))  # a zip's extra fields are often alike
+        # cp437 and UTF-8 read ASCII alike; zipfile cuts a name at NUL, and on Windows
+        # turns backslashes into slashes
+        or not every_name.isascii()
+        or every_name.count(b"\x00") != count - 1
+        or b"\\" in every_name
+    ):
+        return None
+    fields = zip(
+        every_name.decode("ascii").split("\x00"),
+        flags,
+        methods,
+        crcs,
+        packed,
+        unpacked,
+        offsets,
+        extras,
+    )
+    # tuple.__new__ builds each named tuple in C (its __new__ is Python, 0.2 us a member)
+    return [tuple.__new__(_Entry, member) for member in fields]
+
+
+# a central directory record's fields read (zipfile's structCentralDir, the rest skipped):
+# signature, extract version, flags, method, CRC-32, compressed size, size, the lengths of
+# the name, the extra field and the comment, the local header's offset
+_CENTRAL_FIELDS = "<4s2xBxHH4xLLLHHH8xL"
+_CENTRAL_RECORD = struct.Struct(_CENTRAL_FIELDS)
+
+
+def _uniform_records(directory: bytes, count: int) -> list[tuple[Any, ...]] | None:
+    """The central directory's records when all have the first one's name, extra field
+    and comment lengths (a test's members: ``vNNNNN.CCC`` alike): one call of
+    :meth:`struct.Struct.iter_unpack`, each record's fields, then its name and extra
+    field; None when they have not."""
+    if len(directory) < _CENTRAL_RECORD.size:
+        return None
+    lengths = _CENTRAL_RECORD.unpack_from(directory)[7:10]
+    stride = _CENTRAL_RECORD.size + sum(lengths)
+    if stride * count != len(directory):
+        return None
+    name_length, extra_length, comment_length = lengths
+    layout = struct.Struct(f"{_CENTRAL_FIELDS}{name_length}s{extra_length}s{comment_length}x")
+    records = list(layout.iter_unpack(directory))
+    # each record read where the ones before it end: its lengths must be the first's
+    if [record[7:10] for record in records].count(lengths) != count:
+        return None
+    return records
+
+
+def _records(directory: bytes, count: int) -> list[tuple[Any, ...]] | None:
+    """As :func:`_uniform_records`, one record after the other, of any lengths; None if
+    the ``count`` records do not fill the directory exactly."""
+    records = []
+    position = 0
+    for _ in range(count):
+        if position + _CENTRAL_RECORD.size > len(directory):
+            return None
+        fields = _CENTRAL_RECORD.unpack_from(directory, position)
+        name_length, extra_length, comment_length = fields[7:10]
+        start = position + _CENTRAL_RECORD.size
+        position = start + name_length + extra_length + comment_length
+        name = directory[start : start + name_length]
+        extra = directory[start + name_length : start + name_length + extra_length]
+        records.append((*fields, name, extra))
+    if position != len(directory):
+        return None
+    return records
+
+
+def _plain_extra(extra: bytes) -> bool:
+    """Whether an extra field is whole records of the kinds zipfile reads past."""
+    position = 0
+    while position < len(extra):
+        if position + 4 > len(extra):
+            return False
+        kind, length = _EXTRA_HEADER.unpack_from(extra, position)
+        position += 4 + length
+        if kind not in _PLAIN_EXTRA_IDS or position > len(extra):
+            return False
+    return True
+
+
 class _Archive:
     """The files of a test: a zip or a folder, by base name, read within the declared limits."""
 
@@ -246,15 +401,21 @@ class _Archive:
         self.is_zip = path.is_file()
         if self.is_zip:
             try:
-                with zipfile.ZipFile(path) as archive:
-                    infos = [i for i in archive.infolist() if not i.filename.endswith("/")]
+                infos: Sequence[zipfile.ZipInfo | _Entry] | None
+                infos = _plain_central_directory(path)
+                if infos is None:  # anything unusual: zipfile reads it (or says what is wrong)
+                    with zipfile.ZipFile(path) as archive:
+                        infos = archive.infolist()
             except _ZIP_ERRORS as exc:
                 raise ValueError(
                     f"{path} is not a zip archive or a folder of NHTSA test files "
                     f"({type(exc).__name__}: {_excerpt(str(exc))})"
                 ) from None
+            infos = [info for info in infos if not info.filename.endswith("/")]
             members = [info.filename for info in infos]
-            self._infos = {info.filename: info for info in infos}
+            self._infos: dict[str, zipfile.ZipInfo | _Entry] = {
+                info.filename: info for info in infos
+            }
         elif path.is_dir():
             members = sorted(p.name for p in path.iterdir() if p.is_file())
         else:
@@ -265,6 +426,10 @@ class _Archive:
                 f"test may have (crashmodel.nhtsa.MAX_MEMBERS)"
             )
         self.members: dict[str, str] = {}
+        if "/" not in "".join(members) and len(set(map(str.lower, members))) == len(members):
+            # the common case, one folder and no two names alike, in two passes of builtins
+            self.members = dict(zip(members, members))
+            return
         seen: dict[str, str] = {}
         for member in members:
             base = member.rsplit("/", 1)[-1]
@@ -403,9 +568,12 @@ def _lines(text: str, name: str) -> list[str]:
     lines = text.split("\n")
     if lines and lines[-1] == "":
         lines.pop()
-    for line_number, line in enumerate(lines, start=1):
-        if len(line) > MAX_LINE_BYTES:
-            raise _long_line(name, line_number, line)
+    if lines and max(map(len, lines)) > MAX_LINE_BYTES:  # one pass; then find the first
+        for line_number, line in enumerate(lines, start=1):
+            if len(line) > MAX_LINE_BYTES:
+                raise _long_line(name, line_number, line)
+    if "\r" not in text:
+        return lines
     return [line.removesuffix("\r") for line in lines]
 
 
@@ -477,15 +645,21 @@ def _heading(line: str) -> str | None:
 
 
 def _sections(lines: list[str], source: str) -> dict[str, list[tuple[int, str]]]:
+    # the headings first (lines of "---..."), then each heading's lines at once: its
+    # records are the lines up to the next heading that are not blank, numbered from 1
     sections: dict[str, list[tuple[int, str]]] = {}
-    current = None
-    for line_number, line in enumerate(lines, start=1):
-        heading = _heading(line)
-        if heading is not None:
-            current = heading
-            sections.setdefault(current, [])
-        elif current is not None and line.strip():
-            sections[current].append((line_number, line))
+    headings = [
+        (index, heading)
+        for index in [k for k, line in enumerate(lines) if line[:3] == "---"]
+        if (heading := _heading(lines[index])) is not None
+    ]
+    for (index, heading), (end, _) in zip(headings, [*headings[1:], (len(lines), "")]):
+        records = sections.setdefault(heading, [])  # a heading again adds to its records
+        chunk = lines[index + 1 : end]
+        if "" in map(str.strip, chunk):
+            records.extend((n, line) for n, line in enumerate(chunk, index + 2) if line.strip())
+        else:
+            records.extend(enumerate(chunk, index + 2))
     for required in ("TEST", "VEHICLE", "INSTRUMENTATION"):
         if not sections.get(required):
             raise ValueError(
@@ -608,6 +782,132 @@ def _vehicle(line_number: int, line: str, source: str) -> NHTSAVehicle:
         damage_offset=offset,
         max_crush=deepest,
     )
+
+
+def _instrumentation(
+    records: list[tuple[int, str]], files: dict[int, str], source: str
+) -> dict[str, list[Any]]:
+    """The INSTRUMENTATION records as the channel table's columns (see :class:`NHTSATest`).
+
+    Read column by column, each column in one pass of a builtin: an EV5 has hundreds of
+    records, and the calls per record and field cost more than the fields.  When every
+    record has as many fields, 20 or 21 (a comment), the records are joined, a marker
+    field between two, and split on ``|`` at once: a column is then every so many fields.
+    Otherwise each record is split into at most 21 parts (the 21st the fields after the
+    20th joined by ``|``: the comment).  A record with fewer than 20 fields, a channel or
+    vehicle number that is not an integer 0 or more, or a channel listed twice sends the
+    records through :func:`_instrumentation_rows`, record by record, which raises naming
+    the first bad one.
+    """
+    lines = [line for _, line in records]
+    width = lines[0].count("|") + 1  # the first record's fields
+    stride = width + 1
+    fields = "|\n|".join(lines).split("|")
+    # a line holds no newline: the fields "\n" are the n - 1 markers, and when every
+    # stride-th field is one, every record has the first record's width
+    if (
+        width in (_INSTRUMENTATION_FIELDS, _INSTRUMENTATION_FIELDS + 1)
+        and len(fields) == len(lines) * stride - 1
+        and fields[width::stride].count("\n") == len(lines) - 1
+    ):
+
+        def column(index: int) -> Sequence[str]:
+            return fields[index::stride]
+
+        comments = (
+            list(map(str.strip, column(_INSTRUMENTATION_FIELDS)))
+            if width > _INSTRUMENTATION_FIELDS
+            else [""] * len(lines)
+        )
+    else:
+        parts = [line.split("|", _INSTRUMENTATION_FIELDS) for line in lines]
+        if min(map(len, parts)) < _INSTRUMENTATION_FIELDS:
+            return _instrumentation_rows(records, files, source)
+        split = list(zip(*parts))  # the first 20 fields of every record (zip stops there)
+
+        def column(index: int) -> Sequence[str]:
+            return split[index]
+
+        comments = [
+            p[_INSTRUMENTATION_FIELDS].strip() if len(p) > _INSTRUMENTATION_FIELDS else ""
+            for p in parts
+        ]
+    try:
+        numbers = list(map(int, map(str.strip, column(1))))
+        vehicles = list(map(int, map(str.strip, column(0))))
+    except ValueError:
+        return _instrumentation_rows(records, files, source)
+    if min(numbers) < 0 or min(vehicles) < 0 or len(set(numbers)) < len(numbers):
+        return _instrumentation_rows(records, files, source)
+    return {
+        "number": numbers,
+        "vehicle": vehicles,
+        "sensor": list(map(str.strip, column(2))),
+        "location": list(map(str.strip, column(4))),
+        "axis": list(map(str.strip, column(5))),
+        "units": list(map(str.strip, column(7))),
+        "description": list(map(str.strip, column(19))),
+        "file": list(map(files.get, numbers)),
+        "ev5_line": [line_number for line_number, _ in records],
+        "comment": comments,
+    }
+
+
+def _instrumentation_rows(
+    records: list[tuple[int, str]], files: dict[int, str], source: str
+) -> dict[str, list[Any]]:
+    """As :func:`_instrumentation`, record by record: the first bad record is the one named."""
+    rows = []
+    lines_of: dict[int, int] = {}
+    for line_number, line in records:
+        f = _fields(line_number, line, "INSTRUMENTATION", _INSTRUMENTATION_FIELDS, source)
+        number = _field_count(f, 2, "channel number", line_number, source)
+        if number in lines_of:
+            raise ValueError(
+                f"{source}, line {line_number}: channel {number} again (its first "
+                f"INSTRUMENTATION record is on line {lines_of[number]}): a channel is one record"
+            )
+        lines_of[number] = line_number
+        rows.append(
+            (
+                number,
+                _field_count(f, 1, "vehicle number", line_number, source),
+                f[2].strip(),
+                f[4].strip(),
+                f[5].strip(),
+                f[7].strip(),
+                f[19].strip(),
+                files.get(number),
+                line_number,
+                "|".join(f[20:]).strip(),
+            )
+        )
+    return dict(zip(_CHANNEL_COLUMNS, map(list, zip(*rows))))
+
+
+def _channel_frame(columns: dict[str, list[Any]]) -> pd.DataFrame:
+    """The channel table: each column of the dtype pandas infers for it, ``file`` of objects.
+
+    Built from arrays, not from a Series a column: a frame of Series aligns their
+    indexes (a union and a reindex, most of the cost of a table of a few hundred rows).
+    The dtypes are those ``pd.Series(column)`` gives: int64 for the numbers (uint64 or
+    object when one is beyond int64, which only inference says), and pandas' string
+    dtype for the text, as pandas and its options infer it (``str`` in pandas 3, object
+    before), taken from the first text value (strings, all of them: one is enough).
+    """
+    text = pd.Series(columns["sensor"][:1]).dtype
+    arrays: dict[str, Any] = {}
+    for name, values in columns.items():
+        if name == "file":  # names and None: objects, as they always were
+            arrays[name] = pd.Series(values, dtype=object)
+        elif name in ("number", "vehicle", "ev5_line"):
+            try:
+                arrays[name] = np.array(values, dtype=np.int64)
+            except OverflowError:
+                arrays[name] = pd.Series(values)
+        else:
+            arrays[name] = pd.array(values, dtype=text)
+    return pd.DataFrame(arrays, copy=False)
 
 
 class NHTSATest:
@@ -1334,11 +1634,12 @@ def _channel_files(archive: _Archive, stem: str, source: str) -> dict[int, str]:
     """Channel number -> file name of the files ``{stem}.NNN`` (the stem's case may differ)."""
     files: dict[int, str] = {}
     others: Counter[str] = Counter()
+    lowered = stem.lower()
     for name in archive.members:
         base, _, extension = name.rpartition(".")
         if not (base and extension.isdigit() and extension.isascii()):
             continue
-        if base.lower() == stem.lower():
+        if base.lower() == lowered:
             number = int(extension)
             if number in files:
                 raise ValueError(
@@ -1427,45 +1728,16 @@ def read_nhtsa_test(path: str | os.PathLike[str]) -> NHTSATest:
         seen[vehicle.number] = line_number
 
     files = _channel_files(archive, stem, ev5_name)
-    rows = []
-    lines_of: dict[int, int] = {}
-    for line_number, line in sections["INSTRUMENTATION"]:
-        f = _fields(line_number, line, "INSTRUMENTATION", _INSTRUMENTATION_FIELDS, ev5_name)
-        number = _field_count(f, 2, "channel number", line_number, ev5_name)
-        if number in lines_of:
-            raise ValueError(
-                f"{ev5_name}, line {line_number}: channel {number} again (its first "
-                f"INSTRUMENTATION record is on line {lines_of[number]}): a channel is one record"
-            )
-        lines_of[number] = line_number
-        rows.append(
-            (
-                number,
-                _field_count(f, 1, "vehicle number", line_number, ev5_name),
-                f[2].strip(),
-                f[4].strip(),
-                f[5].strip(),
-                f[7].strip(),
-                f[19].strip(),
-                files.get(number),
-                line_number,
-                "|".join(f[20:]).strip(),
-            )
-        )
+    records = sections["INSTRUMENTATION"]
+    columns = _instrumentation(records, files, ev5_name)
     curves = test_fields[18].strip() if len(test_fields) > 18 else ""
-    if curves.isdigit() and int(curves) not in (0, len(rows)):
+    if curves.isdigit() and int(curves) not in (0, len(records)):
         raise ValueError(
             f"{ev5_name}, line {sections['TEST'][0][0]}, field 19 (TOTCRV, the number of "
             f"curves): the TEST record lists {int(curves)} channels but the EV5 holds "
-            f"{len(rows)} INSTRUMENTATION records: records are missing or added"
+            f"{len(records)} INSTRUMENTATION records: records are missing or added"
         )
-    columns = dict(zip(_CHANNEL_COLUMNS, map(list, zip(*rows))))
-    channels = pd.DataFrame(
-        {
-            name: pd.Series(values, dtype=object if name == "file" else None)
-            for name, values in columns.items()
-        }
-    )
+    channels = _channel_frame(columns)
     return NHTSATest(
         archive,
         ev5_name,
