@@ -123,6 +123,9 @@ EXCERPT_CHARACTERS = 60
 _SHIPPED_TEST = "v10146ascii.zip"
 #: The buffer a zip is read through [bytes]: the members after a member are read from it.
 _READ_BUFFER_BYTES = 256 * 2**10
+#: Bytes a member's read takes beyond what the central directory says its local header, name
+#: and extra field hold: a local extra field longer by as much is read in the same call.
+_LOCAL_EXTRA_SLACK = 64
 _TEST_FIELDS = 15
 _VEHICLE_FIELDS = 57
 _INSTRUMENTATION_FIELDS = 20
@@ -486,9 +489,12 @@ class _Archive:
         if info.compress_size > MAX_FILE_BYTES + MAX_FILE_BYTES // 1024:
             raise _too_big(name, info.compress_size, self.path)
         file.seek(info.header_offset)
-        # the local header, its name and extra field (as long as the central directory's,
-        # most often) and the member's bytes in one read; read again where they are not
-        chunk = file.read(30 + len(info.filename) + len(info.extra) + info.compress_size)
+        # the local header, its name and extra field and the member's bytes in one read (the
+        # local extra field is often a little longer than the central directory's: 28 bytes
+        # against 24 in NHTSA's zips); read again where they are not all in it
+        chunk = file.read(
+            30 + len(info.filename) + len(info.extra) + _LOCAL_EXTRA_SLACK + info.compress_size
+        )
         if len(chunk) < 30 or chunk[:4] != b"PK\x03\x04":
             raise self._damaged(member, "its local header is missing")
         start = 30 + int.from_bytes(chunk[26:28], "little") + int.from_bytes(chunk[28:30], "little")

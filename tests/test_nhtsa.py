@@ -1081,3 +1081,44 @@ def test_a_pass_too_large_for_the_workspace_reads_the_same_and_is_not_kept(monke
     assert kept._arrays and _parse_fixed_point(blobs, names) is not None
     for got, want in zip(again, fast):
         np.testing.assert_array_equal(_bits(got), _bits(want))
+
+
+def _with_local_extra(path, extra_length):
+    """The zip again, each local header with an extra field of ``extra_length`` bytes that the
+    central directory does not record (zip writers differ there: NHTSA's local fields are 4
+    bytes longer than its central ones): the local header is then longer than its record."""
+    import struct
+
+    out, central = bytearray(), bytearray()
+    with zipfile.ZipFile(path) as archive:
+        raw = path.read_bytes()
+        for info in archive.infolist():
+            start = info.header_offset + 30 + len(info.filename) + len(info.extra)
+            start += int.from_bytes(
+                raw[info.header_offset + 28 : info.header_offset + 30], "little"
+            )
+            start -= len(info.extra)
+            packed = raw[start : start + info.compress_size]
+            name = info.filename.encode()
+            extra = struct.pack("<HH", 0x5455, extra_length - 4) + b"\0" * (extra_length - 4)
+            fields = (20, 0, info.compress_type, 0, 0, info.CRC, len(packed), info.file_size)
+            central += struct.pack("<4s2H4H3L5H2L", b"PK\x01\x02", 20, *fields, len(name),
+                                   0, 0, 0, 0, 0, len(out)) + name  # fmt: skip
+            out += struct.pack("<4s5H3L2H", b"PK\x03\x04", *fields, len(name), len(extra))
+            out += name + extra + packed
+    count = len(archive.infolist())
+    end = struct.pack("<4s4H2LH", b"PK\x05\x06", 0, 0, count, count, len(central), len(out), 0)
+    path.write_bytes(bytes(out + central + end))
+    return path
+
+
+@pytest.mark.parametrize("extra_length", [28, 200])  # within the read's slack, and beyond it
+def test_a_local_header_longer_than_its_record_reads_the_same(tmp_path, extra_length):
+    files = {1: "".join(f"{k * 1e-4:.6f}\t{k % 97 - 40.5:.6f}\n" for k in range(3000))}
+    plain = cm.read_nhtsa_test(_synthetic(tmp_path / "a", files=files, as_zip=True))
+    longer = _with_local_extra(_synthetic(tmp_path / "b", files=files, as_zip=True), extra_length)
+    with zipfile.ZipFile(longer) as archive:  # the zip is as zipfile reads it
+        assert archive.testzip() is None
+    test = cm.read_nhtsa_test(longer)
+    for got, want in zip(test.signal(1), plain.signal(1)):
+        np.testing.assert_array_equal(got, want)
