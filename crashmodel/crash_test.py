@@ -206,23 +206,24 @@ class BarrierTestHistory:
         return -trapezoid(self.barrier_force[span], self.crush[span])
 
 
-def _without_data(channels: pd.DataFrame, positions: list[int]) -> list[bool]:
-    """Whether the description or comment of each row (by position) marks the channel
-    without valid data."""
-    descriptions = channels["description"].tolist()
+def _without_data(test: NHTSATest, positions: list[int]) -> list[bool]:
+    """Whether the description or comment of each row (by position) of the test's channel
+    table marks the channel without valid data."""
+    descriptions = test._column("description")
     text = [str(descriptions[k]) for k in positions]
-    if "comment" in channels.columns:
-        comments = channels["comment"].tolist()
+    if "comment" in test.channels.columns:
+        comments = test._column("comment")
         text = [f"{t} {comments[k]}" for t, k in zip(text, positions)]
     return [any(mark in t.lower() for mark in _NO_DATA_MARKS) for t in text]
 
 
-def _positions(channels: pd.DataFrame, **wanted: object) -> list[int]:
-    """Positions of the rows whose columns hold the values given (a tuple: any of them)."""
-    keep = [True] * len(channels)
+def _positions(test: NHTSATest, **wanted: object) -> list[int]:
+    """Positions of the rows of the test's channel table whose columns hold the values
+    given (a tuple: any of them)."""
+    keep = [True] * len(test.channels)
     for name, value in wanted.items():
         choices = value if isinstance(value, tuple) else (value,)
-        values = channels[name].tolist()
+        values = test._column(name)
         try:
             keep = [k and v in choices for k, v in zip(keep, values)]
         except TypeError:  # a missing value (pandas.NA) whose == has no truth value
@@ -259,7 +260,7 @@ def _check_accelerometers(test: NHTSATest, numbers: list[int], vehicle: int) -> 
 
 def _default_accelerometers(test: NHTSATest, vehicle: int) -> list[int]:
     c = test.channels
-    picked = _positions(c, vehicle=vehicle, sensor="AC", axis="XG", location=REAR_SEAT_LOCATIONS)
+    picked = _positions(test, vehicle=vehicle, sensor="AC", axis="XG", location=REAR_SEAT_LOCATIONS)
     if not picked:
         raise ValueError(
             f"{test.ev5_name} lists no rear-seat cross-member X accelerometer of vehicle {vehicle} "
@@ -341,7 +342,7 @@ def barrier_test_history(
     elif isinstance(accelerometers, (int, np.integer)) and not isinstance(accelerometers, bool):
         accelerometers = [accelerometers]
     accelerometers = v.integers(accelerometers, "accelerometers", 0, "channel")
-    accelerometer_rows = _positions(c, number=tuple(accelerometers))
+    accelerometer_rows = _positions(test, number=tuple(accelerometers))
     _check_accelerometers(test, accelerometers, vehicle)
     if not car.impact_speed > 0.0:
         raise ValueError(
@@ -349,16 +350,16 @@ def barrier_test_history(
             f"{car.impact_speed!r} m/s: a barrier test needs a car that moves (a vehicle at rest "
             f"is the struck car of a vehicle-to-vehicle test)"
         )
-    cells = _positions(c, vehicle=0, sensor="LC", axis="XG", units="NWT")
+    cells = _positions(test, vehicle=0, sensor="LC", axis="XG", units="NWT")
     if not cells:
         raise ValueError(
             f"{test.ev5_name} lists no barrier load-cell Fx channels (INSTRUMENTATION records "
             f"with vehicle 0, sensor LC, axis XG, units NWT): test {test.number} "
             f"({test.configuration}) cannot give a barrier force"
         )
-    cells_flagged = _without_data(c, cells)
-    accelerometers_flagged = _without_data(c, accelerometer_rows)
-    numbers = c["number"].tolist()
+    cells_flagged = _without_data(test, cells)
+    accelerometers_flagged = _without_data(test, accelerometer_rows)
+    numbers = test._column("number")
     used_accelerometers = [
         int(numbers[k]) for k, out in zip(accelerometer_rows, accelerometers_flagged) if not out
     ]

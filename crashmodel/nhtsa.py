@@ -938,6 +938,7 @@ class NHTSATest:
         ``description`` (field 20), ``file`` (the channel's file name, or
         ``None`` when the test's files do not include it), ``ev5_line`` and
         ``comment`` (the fields after the 20th, ``""`` when there are none).
+        Read as it is when first needed: to change it, assign a new table.
     source : pathlib.Path
         The zip or folder read.
     ev5_name : str
@@ -971,10 +972,19 @@ class NHTSATest:
         self.closing_speed = closing_speed
         self.vehicles = tuple(vehicles)
         self.channels = channels
-        # the channels' columns as lists, where each channel number's row is, and the rows
-        # asked for as dicts: built on first use, each row once (a test lists hundreds)
-        self._columns: dict[str, list[Any]] | None = None
-        self._position: dict[Any, int] = {}
+
+    @property
+    def channels(self) -> pd.DataFrame:
+        """The channel table (see the class's Attributes)."""
+        return self._channels
+
+    @channels.setter
+    def channels(self, table: pd.DataFrame) -> None:
+        self._channels = table
+        # the table's columns as lists, where each channel number's row is, and the rows
+        # asked for as dicts: built on first use, each once (a test lists hundreds)
+        self._lists: dict[str, list[Any]] = {}
+        self._positions: dict[Any, int] | None = None
         self._records: dict[int, dict[str, Any]] = {}
 
     def __repr__(self) -> str:
@@ -992,21 +1002,47 @@ class NHTSATest:
         listed = ", ".join(str(v.number) for v in self.vehicles)
         raise ValueError(f"number: {self.ev5_name} has no vehicle {number!r} (vehicles: {listed})")
 
+    def _column(self, name: str) -> list[Any]:
+        """The channel table's column ``name`` as a list."""
+        column = self._lists.get(name)
+        if column is None:
+            column = self._lists[name] = self.channels[name].tolist()
+        return column
+
+    @property
+    def _position(self) -> dict[Any, int]:
+        """The row of each channel number (the last row of that number)."""
+        if self._positions is None:
+            self._positions = {n: k for k, n in enumerate(self._column("number"))}
+        return self._positions
+
     def _record(self, number: int) -> dict[str, Any] | None:
         """The channel's row as a dict of its columns (the last row of that number), or None."""
         row = self._records.get(number)
         if row is not None:
             return row
-        if self._columns is None:
-            columns = [c for c in _CHANNEL_COLUMNS if c in self.channels.columns]
-            self._columns = {c: self.channels[c].tolist() for c in columns}
-            self._position = {n: k for k, n in enumerate(self._columns[columns[0]])}
         position = self._position.get(number)
         if position is None:
             return None
-        row = {c: values[position] for c, values in self._columns.items()}
+        columns = [c for c in _CHANNEL_COLUMNS if c in self.channels.columns]
+        row = {c: self._column(c)[position] for c in columns}
         self._records[number] = row
         return row
+
+    def _files_and_units(self, numbers: list[int]) -> tuple[list[str], list[str]] | None:
+        """The file and the unit code of each channel, or None if one is not listed, has no
+        file or an unknown unit (:meth:`_rows` then says which, as it reads them in order)."""
+        if not {"file", "units"} <= set(self.channels.columns):
+            return None
+        position, files_of, units_of = self._position, self._column("file"), self._column("units")
+        if not all(number in position for number in numbers):
+            return None
+        rows = [position[number] for number in numbers]
+        files = [files_of[row] for row in rows]
+        units = [units_of[row] for row in rows]
+        if None in files or not set(units) <= UNITS.keys():
+            return None
+        return files, units
 
     def _rows(self, numbers: object, name: str = "numbers") -> list[dict[str, Any]]:
         stem = self.ev5_name.rpartition(".")[0] or self.ev5_name
@@ -1081,12 +1117,15 @@ class NHTSATest:
     def _signals(
         self, numbers: object, name: str
     ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], tuple[str, ...]]:
-        rows = self._rows(numbers, name)
-        names = [row["file"] for row in rows]
+        listed = self._files_and_units(v.integers(numbers, name, 0, "channel"))
+        if listed is None:  # a channel not listed, without its file or of an unknown unit
+            rows = self._rows(numbers, name)  # raises, naming the first
+            listed = [row["file"] for row in rows], [row["units"] for row in rows]
+        names, unit_codes = listed
         time, converted = _parse_channels(
             self._archive.each(names), names, self._archive.declared_size(names)
         )
-        factors = np.array([UNITS[row["units"]][0] for row in rows])
+        factors = np.array([UNITS[code][0] for code in unit_codes])
         # in place (the parsed values are this call's own), only the channels not in SI; the
         # parsed values are finite, so only a factor above 1 can make one too large
         scaled, growing = np.flatnonzero(factors != 1.0), np.flatnonzero(factors > 1.0)
@@ -1096,17 +1135,16 @@ class NHTSATest:
             total = converted[growing].sum()  # finite only if every sample is: one pass
         if not np.isfinite(total) and not np.isfinite(converted).all():
             channel, sample = (int(i[0]) for i in np.nonzero(~np.isfinite(converted)))
-            row = rows[channel]
+            code = unit_codes[channel]
             # the value as read: the channel's file again (the parsed values are converted)
             file = names[channel : channel + 1]
             _, read = _parse_channels(self._archive.each(file), file)
             raise ValueError(
                 f"{names[channel]}, line {sample + 1}: the value {float(read[0, sample])!r} "
-                f"{row['units']} is {float(converted[channel, sample])!r} "
-                f"{UNITS[row['units']][1]} in SI, "
+                f"{code} is {float(converted[channel, sample])!r} {UNITS[code][1]} in SI, "
                 f"beyond the largest finite number: not a measured sample"
             )
-        return time, converted, tuple(UNITS[row["units"]][1] for row in rows)
+        return time, converted, tuple(UNITS[code][1] for code in unit_codes)
 
 
 # a decimal number: one way to match each string, so that matching is linear in its length
