@@ -219,16 +219,17 @@ def _without_data(test: NHTSATest, positions: list[int]) -> list[bool]:
 
 def _positions(test: NHTSATest, **wanted: object) -> list[int]:
     """Positions of the rows of the test's channel table whose columns hold the values
-    given (a tuple: any of them)."""
-    keep = [True] * len(test.channels)
+    given (a tuple: any of them), the columns looked at in the order given: each only in
+    the rows the ones before it kept."""
+    rows: Sequence[int] = range(len(test.channels))
     for name, value in wanted.items():
         choices = value if isinstance(value, tuple) else (value,)
         values = test._column(name)
         try:
-            keep = [k and v in choices for k, v in zip(keep, values)]
+            rows = [k for k in rows if values[k] in choices]
         except TypeError:  # a missing value (pandas.NA) whose == has no truth value
-            keep = [k and _one_of(v, choices) for k, v in zip(keep, values)]
-    return [k for k, kept in enumerate(keep) if kept]
+            rows = [k for k in rows if _one_of(values[k], choices)]
+    return list(rows)
 
 
 def _one_of(value: object, choices: tuple) -> bool:
@@ -350,7 +351,7 @@ def barrier_test_history(
             f"{car.impact_speed!r} m/s: a barrier test needs a car that moves (a vehicle at rest "
             f"is the struck car of a vehicle-to-vehicle test)"
         )
-    cells = _positions(test, vehicle=0, sensor="LC", axis="XG", units="NWT")
+    cells = _positions(test, axis="XG", vehicle=0, sensor="LC", units="NWT")  # fewest first
     if not cells:
         raise ValueError(
             f"{test.ev5_name} lists no barrier load-cell Fx channels (INSTRUMENTATION records "
