@@ -660,7 +660,7 @@ MUTANTS = [
     M(
         "nhtsa.file_stem_check_dropped",
         "nhtsa.py",
-        "        if base.lower() == stem.lower():\n",
+        "        if base.lower() == lowered:\n",
         "        if True:\n",
         "another test's channel files taken as this test's",
     ),
@@ -766,8 +766,8 @@ MUTANTS = [
     M(
         "nhtsa.long_ev5_line_accepted",
         "nhtsa.py",
-        "        if len(line) > MAX_LINE_BYTES:\n            raise _long_line(name, line_number, line)\n",
-        "",
+        "    if lines and max(map(len, lines)) > MAX_LINE_BYTES:  # one pass; then find the first\n",
+        "    if False:\n",
         "no line limit in the EV5",
     ),
     M(
@@ -780,7 +780,7 @@ MUTANTS = [
     M(
         "nhtsa.no_curve_count_check",
         "nhtsa.py",
-        "if curves.isdigit() and int(curves) not in (0, len(rows)):",
+        "if curves.isdigit() and int(curves) not in (0, len(records)):",
         "if False:",
         "TOTCRV not held against the records",
     ),
@@ -1020,7 +1020,7 @@ MUTANTS = [
     M(
         "crash_test.no_data_in_comment_ignored",
         "crash_test.py",
-        '    if "comment" in channels.columns:\n        comments = channels["comment"].tolist()\n'
+        '    if "comment" in test.channels.columns:\n        comments = test._column("comment")\n'
         '        text = [f"{t} {comments[k]}" for t, k in zip(text, positions)]\n',
         "",
         "the no-data mark of the comment ignored",
