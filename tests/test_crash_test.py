@@ -608,9 +608,11 @@ def test_a_channel_table_with_missing_text_gives_the_same_history(camry):
     test, history = camry
     import pandas as pd
 
-    channels = test.channels.astype({"sensor": "string", "location": "string"})
-    unused = int(np.flatnonzero(channels["sensor"] != "AC")[-1])
-    channels.loc[unused, "sensor"] = pd.NA
+    channels = test.channels.astype({"sensor": "string", "axis": "string", "location": "string"})
+    # a channel of the car that is no accelerometer: the queries look at its sensor (after its
+    # vehicle, for the accelerometers) and at its axis (first, for the load cells)
+    unused = int(np.flatnonzero((channels["vehicle"] == 1) & (channels["sensor"] != "AC"))[-1])
+    channels.loc[unused, ["sensor", "axis"]] = pd.NA
     channels.loc[unused, "location"] = None
     by_hand = copy.copy(test)
     by_hand.channels = channels
