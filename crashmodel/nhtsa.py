@@ -1029,20 +1029,20 @@ class NHTSATest:
         self._records[number] = row
         return row
 
-    def _files_and_units(self, numbers: list[int]) -> tuple[list[str], list[str]] | None:
-        """The file and the unit code of each channel, or None if one is not listed, has no
-        file or an unknown unit (:meth:`_rows` then says which, as it reads them in order)."""
-        if not {"file", "units"} <= set(self.channels.columns):
-            return None
+    def _files_and_units(self, numbers: object, name: str) -> tuple[list[str], list[str]]:
+        """The file and the unit code of each channel: looked up in the table's columns,
+        and checked as :meth:`_rows` checks them, which says what is wrong when one is not
+        listed, has no file or an unknown unit (naming the first, in order)."""
+        checked = v.integers(numbers, name, 0, "channel")
         position, files_of, units_of = self._position, self._column("file"), self._column("units")
-        if not all(number in position for number in numbers):
-            return None
-        rows = [position[number] for number in numbers]
-        files = [files_of[row] for row in rows]
-        units = [units_of[row] for row in rows]
-        if None in files or not set(units) <= UNITS.keys():
-            return None
-        return files, units
+        if all(number in position for number in checked):
+            rows = [position[number] for number in checked]
+            files = [files_of[row] for row in rows]
+            units = [units_of[row] for row in rows]
+            if None not in files and set(units) <= UNITS.keys():
+                return files, units
+        self._rows(checked, name)  # raises, naming the first channel that is not as read
+        raise AssertionError("_rows took a channel _files_and_units refused")  # pragma: no cover
 
     def _rows(self, numbers: object, name: str = "numbers") -> list[dict[str, Any]]:
         stem = self.ev5_name.rpartition(".")[0] or self.ev5_name
@@ -1117,11 +1117,7 @@ class NHTSATest:
     def _signals(
         self, numbers: object, name: str
     ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], tuple[str, ...]]:
-        listed = self._files_and_units(v.integers(numbers, name, 0, "channel"))
-        if listed is None:  # a channel not listed, without its file or of an unknown unit
-            rows = self._rows(numbers, name)  # raises, naming the first
-            listed = [row["file"] for row in rows], [row["units"] for row in rows]
-        names, unit_codes = listed
+        names, unit_codes = self._files_and_units(numbers, name)
         time, converted = _parse_channels(
             self._archive.each(names), names, self._archive.declared_size(names)
         )

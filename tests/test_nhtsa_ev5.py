@@ -474,3 +474,24 @@ def test_the_sections_are_the_non_blank_lines_under_each_heading():
         "VEHICLE": [(10, "V"), (11, "-- not a heading")],
         "END": [],
     }
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (("x", "2"), r"line 8: field 2 \(channel number \[-\]\) must be a number, got 'x'"),
+        (("1", "y|2"), r"line 9: field 1 \(vehicle number \[-\]\) must be a number, got 'y'"),
+    ],
+)
+def test_a_bad_number_in_records_of_one_width_is_named(tmp_path, change, message):
+    # every record of the first one's width: the columns are read at once, and a number
+    # that is not one sends the records to the reading one by one, which names it
+    def record(text):
+        vehicle, _, number = text.rpartition("|")
+        fields = channel_record(1, 1, "AC", "FLLR", "XG", "G'S", "X").split("|")
+        fields[1], fields[0] = number, vehicle or fields[0]
+        return "|".join(fields)
+
+    write_test(tmp_path, _ev5([record(text) for text in change]), {})
+    with pytest.raises(ValueError, match=message):
+        cm.read_nhtsa_test(tmp_path)
