@@ -59,7 +59,6 @@ import io
 import math
 import os
 import re
-import struct
 import threading
 import zipfile
 import zlib
@@ -242,160 +241,6 @@ def _too_big(name: str, size: int, where: object) -> ValueError:
     )
 
 
-class _Entry(NamedTuple):
-    """A member as a plain zip's central directory records it: the fields of
-    :class:`zipfile.ZipInfo` the reader uses, of the same names and values."""
-
-    filename: str
-    flag_bits: int
-    compress_type: int
-    CRC: int
-    compress_size: int
-    file_size: int
-    header_offset: int
-    extra: bytes
-
-
-# the zip records read (APPNOTE 4.3.12 and 4.3.16; zipfile's structCentralDir, structEndArchive)
-_END_RECORD = struct.Struct("<4s4H2LH")
-_EXTRA_HEADER = struct.Struct("<HH")
-# extra fields zipfile reads past, in any Python: extended timestamp (UT), Info-ZIP Unix
-# uid/gid (ux), NTFS times; any other (zip64's 0x0001, Unicode names...) goes to zipfile
-_PLAIN_EXTRA_IDS = frozenset({0x5455, 0x7875, 0x000A})
-# zipfile's MAX_EXTRACT_VERSION: a member needing a later version is refused by zipfile
-_MAX_EXTRACT_VERSION = 63
-
-
-def _plain_central_directory(path: Path) -> list[_Entry] | None:
-    """The members of a plain zip, read from its central directory; None if it is not plain.
-
-    zipfile builds a :class:`zipfile.ZipInfo` a member, decoding every field and the
-    extra fields, some 2 us each (a test's zip holds some 180).  A plain zip -- one disk,
-    no zip64, no comment (of the zip or of a member), nothing before its first member,
-    ASCII names without NUL or backslash, extra fields only of the kinds zipfile reads
-    past, a version zipfile extracts, the central directory's records exactly filling
-    it -- gives here what zipfile gives: the same names, sizes, CRC-32, offsets, flags,
-    method and extra bytes.  Anything else (or a damaged zip) returns None: zipfile then
-    reads it as it always did, refusing it with its own words.  The flags are read as
-    they are, as zipfile reads them: an encrypted member, or one followed by a data
-    descriptor, is then read as before (:meth:`_Archive.each`).
-    """
-    with open(os.fspath(path), "rb") as file:  # an error names the file as zipfile's does
-        size = file.seek(0, os.SEEK_END)
-        if size < _END_RECORD.size + 20:  # room for the end record and zip64's locator
-            return None
-        file.seek(size - _END_RECORD.size - 20)
-        tail = file.read()
-        if len(tail) != _END_RECORD.size + 20 or tail[:4] == b"PK\x06\x07":  # zip64
-            return None
-        (signature, disk, first_disk, on_disk, count, directory_size, directory_offset,
-         comment_length) = _END_RECORD.unpack_from(tail, 20)  # fmt: skip
-        if (
-            signature != b"PK\x05\x06"
-            or disk != 0
-            or first_disk != 0
-            or on_disk != count
-            or comment_length != 0
-            # nothing before the first member (zipfile's "concat" is 0)
-            or directory_offset + directory_size != size - _END_RECORD.size
-        ):
-            return None
-        file.seek(directory_offset)
-        directory = file.read(directory_size)
-    if count == 0:
-        return None
-    records = _uniform_records(directory, count) or _records(directory, count)
-    if records is None:
-        return None
-    (signatures, versions, flags, methods, crcs, packed, unpacked, _, _, comment_lengths,
-     offsets, names, extras) = zip(*records)  # fmt: skip
-    every_name = b"\x00".join(names)
-    if (
-        signatures.count(b"PK\x01\x02") != count
-        or max(versions) > _MAX_EXTRACT_VERSION
-        or max(comment_lengths) != 0
-        or not all(map(_plain_extra, set(extras)))  # a zip's extra fields are often alike
-        # cp437 and UTF-8 read ASCII alike; zipfile cuts a name at NUL, and on Windows
-        # turns backslashes into slashes
-        or not every_name.isascii()
-        or every_name.count(b"\x00") != count - 1
-        or b"\\" in every_name
-    ):
-        return None
-    fields = zip(
-        every_name.decode("ascii").split("\x00"),
-        flags,
-        methods,
-        crcs,
-        packed,
-        unpacked,
-        offsets,
-        extras,
-    )
-    # tuple.__new__ builds each named tuple in C (its __new__ is Python, 0.2 us a member)
-    return [tuple.__new__(_Entry, member) for member in fields]
-
-
-# a central directory record's fields read (zipfile's structCentralDir, the rest skipped):
-# signature, extract version, flags, method, CRC-32, compressed size, size, the lengths of
-# the name, the extra field and the comment, the local header's offset
-_CENTRAL_FIELDS = "<4s2xBxHH4xLLLHHH8xL"
-_CENTRAL_RECORD = struct.Struct(_CENTRAL_FIELDS)
-
-
-def _uniform_records(directory: bytes, count: int) -> list[tuple[Any, ...]] | None:
-    """The central directory's records when all have the first one's name, extra field
-    and comment lengths (a test's members: ``vNNNNN.CCC`` alike): one call of
-    :meth:`struct.Struct.iter_unpack`, each record's fields, then its name and extra
-    field; None when they have not."""
-    if len(directory) < _CENTRAL_RECORD.size:
-        return None
-    lengths = _CENTRAL_RECORD.unpack_from(directory)[7:10]
-    stride = _CENTRAL_RECORD.size + sum(lengths)
-    if stride * count != len(directory):
-        return None
-    name_length, extra_length, comment_length = lengths
-    layout = struct.Struct(f"{_CENTRAL_FIELDS}{name_length}s{extra_length}s{comment_length}x")
-    records = list(layout.iter_unpack(directory))
-    # each record read where the ones before it end: its lengths must be the first's
-    if [record[7:10] for record in records].count(lengths) != count:
-        return None
-    return records
-
-
-def _records(directory: bytes, count: int) -> list[tuple[Any, ...]] | None:
-    """As :func:`_uniform_records`, one record after the other, of any lengths; None if
-    the ``count`` records do not fill the directory exactly."""
-    records = []
-    position = 0
-    for _ in range(count):
-        if position + _CENTRAL_RECORD.size > len(directory):
-            return None
-        fields = _CENTRAL_RECORD.unpack_from(directory, position)
-        name_length, extra_length, comment_length = fields[7:10]
-        start = position + _CENTRAL_RECORD.size
-        position = start + name_length + extra_length + comment_length
-        name = directory[start : start + name_length]
-        extra = directory[start + name_length : start + name_length + extra_length]
-        records.append((*fields, name, extra))
-    if position != len(directory):
-        return None
-    return records
-
-
-def _plain_extra(extra: bytes) -> bool:
-    """Whether an extra field is whole records of the kinds zipfile reads past."""
-    position = 0
-    while position < len(extra):
-        if position + 4 > len(extra):
-            return False
-        kind, length = _EXTRA_HEADER.unpack_from(extra, position)
-        position += 4 + length
-        if kind not in _PLAIN_EXTRA_IDS or position > len(extra):
-            return False
-    return True
-
-
 class _Archive:
     """The files of a test: a zip or a folder, by base name, read within the declared limits."""
 
@@ -404,11 +249,8 @@ class _Archive:
         self.is_zip = path.is_file()
         if self.is_zip:
             try:
-                infos: Sequence[zipfile.ZipInfo | _Entry] | None
-                infos = _plain_central_directory(path)
-                if infos is None:  # anything unusual: zipfile reads it (or says what is wrong)
-                    with zipfile.ZipFile(path) as archive:
-                        infos = archive.infolist()
+                with zipfile.ZipFile(path) as archive:
+                    infos = archive.infolist()
             except _ZIP_ERRORS as exc:
                 raise ValueError(
                     f"{path} is not a zip archive or a folder of NHTSA test files "
@@ -416,9 +258,7 @@ class _Archive:
                 ) from None
             infos = [info for info in infos if not info.filename.endswith("/")]
             members = [info.filename for info in infos]
-            self._infos: dict[str, zipfile.ZipInfo | _Entry] = {
-                info.filename: info for info in infos
-            }
+            self._infos = {info.filename: info for info in infos}
         elif path.is_dir():
             members = sorted(p.name for p in path.iterdir() if p.is_file())
         else:
@@ -429,10 +269,6 @@ class _Archive:
                 f"test may have (crashmodel.nhtsa.MAX_MEMBERS)"
             )
         self.members: dict[str, str] = {}
-        if "/" not in "".join(members) and len(set(map(str.lower, members))) == len(members):
-            # the common case, one folder and no two names alike, in two passes of builtins
-            self.members = dict(zip(members, members))
-            return
         seen: dict[str, str] = {}
         for member in members:
             base = member.rsplit("/", 1)[-1]

@@ -1,12 +1,11 @@
-"""Reading an EV5 and its zip's directory the fast way gives what the plain way gives.
+"""Reading an EV5 the fast way gives what the plain way gives, from zips of every kind.
 
-Three shortcuts of :func:`crashmodel.read_nhtsa_test`, each checked against an
-independent reading: the zip's central directory read with struct (against
-zipfile's ``infolist``, and, for every zip it does not call plain, the reading
-through zipfile itself), the INSTRUMENTATION records read column by column
+Two shortcuts of :func:`crashmodel.read_nhtsa_test`, each checked against an
+independent reading: the INSTRUMENTATION records read column by column
 (against the record-by-record reading, which also names the first bad record),
 and the channel table built from arrays (against the frame of one
-``pandas.Series`` a column, built here from the EV5's text).
+``pandas.Series`` a column, built here from the EV5's text).  The zips, plain
+and unusual, are read as zipfile reads them, or refused with its words.
 """
 
 import contextlib
@@ -96,7 +95,7 @@ KINDS = ["shipped", "written", "subfolder", "descriptors", "extras", "names of t
 
 
 @pytest.mark.parametrize("kind", KINDS)
-def test_a_plain_zip_s_directory_is_the_one_zipfile_reads(tmp_path, kind):
+def test_a_zip_of_every_plain_kind_reads_as_zipfile_lists_it(tmp_path, kind):
     if kind == "shipped":
         path = SHIPPED  # Info-ZIP's extra fields (UT and ux) on every member
     elif kind == "written":
@@ -112,11 +111,10 @@ def test_a_plain_zip_s_directory_is_the_one_zipfile_reads(tmp_path, kind):
     else:  # NTFS times and an empty extended timestamp, whole records of the plain kinds
         extra = struct.pack("<HH", 0x000A, 4) + b"abcd" + struct.pack("<HH", 0x5455, 0)
         path = _zip(tmp_path / "extras.zip", _members(), extra=extra)
-    plain = nhtsa._plain_central_directory(path)
-    assert plain is not None
-    assert _infos(plain) == _zipfile_infos(path)
+    listed = [info for info in _zipfile_infos(path) if not info[0].endswith("/")]
+    assert _infos(nhtsa._Archive(path)._infos.values()) == listed
     if kind == "descriptors":
-        assert all(info[1] & 0x8 for info in _infos(plain))
+        assert all(info[1] & 0x8 for info in listed)
     if kind != "shipped":
         assert cm.read_nhtsa_test(path).signals([1])[1].shape[0] == 1
 
@@ -138,7 +136,7 @@ def _first_central(data):
 
 
 def _unusual(tmp_path, case):
-    """A zip the central directory reader must leave to zipfile, as bytes."""
+    """A zip of an unusual kind, some of which zipfile reads and some it refuses."""
     path = tmp_path / f"{case}.zip"
     members = _members()
     if case == "comment":
@@ -246,17 +244,6 @@ UNUSUAL = [
     "empty after a stub",
     "truncated",
 ]
-
-
-@pytest.mark.parametrize("case", UNUSUAL)
-def test_any_other_zip_is_left_to_zipfile_and_reads_as_it_reads(tmp_path, monkeypatch, case):
-    path = _unusual(tmp_path, case)
-    assert nhtsa._plain_central_directory(path) is None
-    if case == "backslash":  # what zipfile reads on Windows: a folder "essai"
-        monkeypatch.setattr(zipfile.os, "sep", "\\")
-    outcome = _outcome(path)
-    monkeypatch.setattr(nhtsa, "_plain_central_directory", lambda path: None)
-    assert outcome == _outcome(path)  # zipfile's reading, as before the shortcut
 
 
 def test_the_unusual_zips_read_or_fail_as_zipfile_says(tmp_path):
