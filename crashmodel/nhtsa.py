@@ -1096,24 +1096,25 @@ def _digits_value(words: npt.NDArray[np.uint64]) -> npt.NDArray[np.uint64]:
     return words
 
 
-#: The largest joined text [bytes] kept between calls, one per thread, for the next test's
+#: The largest joined text [bytes] a thread's :class:`_Workspace` keeps for the next test's
 #: files: a fresh buffer of a test's 12 MB costs as much again in page faults as the copy.
 _SCRATCH_BYTES = 64 * 2**20
-_SCRATCH = threading.local()
 
 
 def _joined(blobs: Iterable[bytes], size: int = 0) -> tuple[bytearray, list[int]]:
     """The blobs one after the other between two :data:`_FIELD_PAD`, each ending with a
     newline (one is added where a file has none), and the length of each so ended.
 
-    The buffer may be longer than its contents: it is this thread's scratch
-    buffer, reused while it is large enough (kept up to :data:`_SCRATCH_BYTES`),
-    else one of ``size`` bytes (what the blobs are expected to hold, up to
-    :data:`_SCRATCH_BYTES`), grown if they hold more.  Each blob is copied in
-    as it comes, so that a caller streaming them never holds more than one.
+    The buffer may be longer than its contents: it is the text of this
+    thread's :class:`_Workspace`, reused while it is large enough (kept up to
+    :data:`_SCRATCH_BYTES`), else one of ``size`` bytes (what the blobs are
+    expected to hold, up to :data:`_SCRATCH_BYTES`), grown if they hold more.
+    Each blob is copied in as it comes, so that a caller streaming them never
+    holds more than one.
     """
     wanted = max(2**20, min(size, _SCRATCH_BYTES) + 2 * _WINDOW)
-    buffer: bytearray | None = getattr(_SCRATCH, "buffer", None)
+    work = _workspace()
+    buffer = work.text
     if buffer is None or len(buffer) < wanted:  # one buffer, not one for each doubling
         buffer = bytearray(wanted)
     lengths: list[int] = []
@@ -1134,7 +1135,7 @@ def _joined(blobs: Iterable[bytes], size: int = 0) -> tuple[bytearray, list[int]
     buffer[:_WINDOW] = _FIELD_PAD
     buffer[at : at + _WINDOW] = _FIELD_PAD
     if len(buffer) <= _SCRATCH_BYTES:
-        _SCRATCH.buffer = buffer
+        work.text = buffer
     return buffer, lengths
 
 
@@ -1145,8 +1146,9 @@ def _split(buffer: bytearray, lengths: list[int]) -> list[bytes]:
 
 
 class _Workspace:
-    """Arrays the fast path writes its intermediate results in, reused from one pass and
-    one test to the next (one workspace a thread: :func:`_workspace`).
+    """Arrays the fast path writes its intermediate results in, and the buffer the files
+    are joined in (:func:`_joined`), reused from one pass and one test to the next (one
+    workspace a thread: :func:`_workspace`).
 
     A pass allocates only the positions of its newlines and its gather of
     windows; all else it writes in these.  glibc hands large freed blocks back
@@ -1158,6 +1160,7 @@ class _Workspace:
 
     def __init__(self) -> None:
         self._arrays: dict[str, npt.NDArray[Any]] = {}
+        self.text: bytearray | None = None  # the joined files
 
     def array(self, name: str, size: int, dtype: npt.DTypeLike) -> npt.NDArray[Any]:
         """The workspace's array ``name``: ``size`` items of ``dtype``, contents undefined

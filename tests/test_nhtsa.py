@@ -1127,9 +1127,10 @@ def test_a_local_header_longer_than_its_record_reads_the_same(tmp_path, extra_le
 def test_the_joined_files_grow_past_what_they_were_expected_to_hold(monkeypatch):
     # a folder's files are not sized before they are read (and a zip's declared sizes are a
     # hint until each member is checked): the buffer grows to hold them, the old one copied
-    monkeypatch.setattr(cm.nhtsa, "_SCRATCH", type(cm.nhtsa._SCRATCH)())  # no buffer kept yet
+    work = cm.nhtsa._Workspace()  # no buffer kept yet
+    monkeypatch.setattr(cm.nhtsa, "_workspace", lambda: work)
     blobs = [bytes([65 + k]) * (700_000 + k) for k in range(3)]  # 2.1 MB, the last unended
     buffer, lengths = cm.nhtsa._joined(iter(blobs), size=1000)
     assert lengths == [len(blob) + 1 for blob in blobs]
     assert cm.nhtsa._split(buffer, lengths) == [blob + b"\n" for blob in blobs]
-    assert cm.nhtsa._SCRATCH.buffer is buffer  # kept for the next test's files
+    assert work.text is buffer  # kept for the next test's files
